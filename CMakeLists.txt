@@ -1,0 +1,93 @@
+cmake_minimum_required(VERSION 3.16)
+project(safe_locomotion)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release)
+endif()
+add_compile_options(-Wall -Wextra -Wpedantic)
+
+find_package(catkin REQUIRED COMPONENTS
+  actionlib
+  actionlib_msgs
+  diagnostic_msgs
+  diagnostic_updater
+  geometry_msgs
+  message_generation
+  roscpp
+  sensor_msgs
+  std_msgs
+  tf2
+  tf2_eigen
+  tf2_geometry_msgs
+  tf2_ros
+  visualization_msgs
+)
+find_package(Eigen3 REQUIRED)
+find_package(yaml-cpp REQUIRED)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(SQLITE3 REQUIRED sqlite3)
+
+# ---- interfaces (msg/ srv/ action/) ----
+add_message_files(FILES
+  AscertainmentResult.msg
+  AscertainmentTrial.msg
+  Footstep.msg
+  FootstepArray.msg
+  MaterialCost.msg
+  MaterialCostArray.msg
+  PlanStatistics.msg
+  StanceCommand.msg
+  Status.msg
+)
+add_service_files(FILES
+  AscertainFoothold.srv
+  ExportDatabase.srv
+  GetMaterialCost.srv
+  ImportDatabase.srv
+  ListMaterialCosts.srv
+  PlanFootsteps.srv
+  RecordTrial.srv
+  ResetDatabase.srv
+  ResetSimulation.srv
+  SetMaterialCost.srv
+  StepSimulation.srv
+)
+add_action_files(FILES
+  AscertainFoothold.action
+  ExecuteFootsteps.action
+  Navigate.action
+  PlanFootsteps.action
+)
+generate_messages(DEPENDENCIES actionlib_msgs geometry_msgs std_msgs)
+
+catkin_package(
+  INCLUDE_DIRS include
+  LIBRARIES
+    ${PROJECT_NAME}_safety
+    ${PROJECT_NAME}_scenario
+  CATKIN_DEPENDS
+    actionlib actionlib_msgs diagnostic_msgs diagnostic_updater geometry_msgs message_runtime roscpp sensor_msgs std_msgs tf2
+    tf2_eigen tf2_geometry_msgs tf2_ros visualization_msgs
+)
+
+# Core libraries are ROS-free: they see only these include directories.
+set(CORE_INCLUDE_DIRS include ${EIGEN3_INCLUDE_DIR})
+
+# One file per module: the ROS-free core library, its gtests, and its benchmark.
+include(cmake/scenario.cmake)
+include(cmake/safety.cmake)
+# ROS wrappers and nodes: one file per node family, after ros.cmake makes ROS headers visible.
+include(cmake/ros.cmake)
+# scripts/setup, demo and test are developer entry points run from the source tree, not installed tools
+# (installed tools are listed in catkin_install_python).
+#catkin_lint: ignore uninstalled_script
+include(cmake/nodes_safety_cost_db.cmake)
+
+install(DIRECTORY include/${PROJECT_NAME}/
+  DESTINATION ${CATKIN_PACKAGE_INCLUDE_DESTINATION}
+)
+install(DIRECTORY config launch
+  DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION}
+)

@@ -1,0 +1,133 @@
+// The safety-cost database: per material label, what the robot measured. ROS-free, on SQLite.
+//
+// Storage: one SQLite file, WAL journal, synchronous=FULL, one transaction per write, a versioned
+// schema (PRAGMA user_version) migrated forward on open. Every trial is its own row and is never
+// rewritten; a material's combined values are computed from its trials when read:
+//   stiffness        = median of the trials' k (robust to a bad press)          [N/m]
+//   stiffness_spread = 1.4826 * median absolute deviation of the trials' k       [N/m]
+//   safety_cost      = Eq. 6 of the combined stiffness with the current parameters, unless a manual
+//                      cost was set for the label (it then overrides until the label is reset).
+// A label with neither trials nor a manual cost is unknown (known = false), distinct from cost 0.
+#pragma once
+
+#include "safe_locomotion/safety/outcome.hpp"
+#include "safe_locomotion/safety/safety_cost.hpp"
+
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace safe_locomotion::safety {
+
+/// A pose with the name of its frame.
+struct StampedPose {
+  std::string frame_id;
+  Eigen::Vector3d position{Eigen::Vector3d::Zero()};                 ///< [m]
+  Eigen::Quaterniond orientation{Eigen::Quaterniond::Identity()};    ///< unit quaternion
+};
+
+/// One ascertainment trial as stored.
+struct Trial {
+  std::int64_t id{0};            ///< row id, assigned on record
+  double stamp{0.0};             ///< wall time [s since the Unix epoch]; 0 on record = now
+  std::string label;             ///< material label, non-empty
+  StampedPose foothold;          ///< where it was measured
+  double delta_force{0.0};       ///< dF_z [N], > 0
+  double delta_position{0.0};    ///< dP_z [m], > 0
+  double stiffness{0.0};         ///< k [N/m]; 0 on record = dF_z / dP_z (Eq. 5)
+  double safety_cost{0.0};       ///< c_s of this trial (Eq. 6 with the parameters at record time)
+  std::string source;            ///< "ascertainment", "manual", "import:<file>", ...; "" on record = "ascertainment"
+};
+
+/// What the database knows about one material.
+struct MaterialEntry {
+  std::string label;
+  bool known{false};             ///< false: never measured and no manual cost
+  double safety_cost{0.0};       ///< [-]
+  double stiffness{0.0};         ///< combined k [N/m]; 0 when no trial
+  double stiffness_spread{0.0};  ///< [N/m]
+  std::uint32_t trial_count{0};
+  bool manual{false};            ///< safety_cost is a manual override
+  double first_update{0.0};      ///< [s since the Unix epoch]; 0 when unknown
+  double last_update{0.0};       ///< [s since the Unix epoch]; 0 when unknown
+};
+
+struct ResetReport {
+  std::uint32_t materials_deleted{0};
+  std::uint32_t trials_deleted{0};
+  std::string backup_path;       ///< YAML export written before deleting; "" when nothing was deleted
+};
+
+struct TransferReport {
+  std::uint32_t materials{0};
+  std::uint32_t trials_added{0};     ///< import: new trials; export: trials written
+  std::uint32_t trials_skipped{0};   ///< import: identical trial already present
+};
+
+class SafetyCostDatabase {
+ public:
+  static constexpr int kSchemaVersion = 1;
+
+  /// Opens (creating if absent) the database at `path`. Never modifies or deletes a file that is not
+  /// a safe_locomotion database. Errors (kStorageError unless said): parent directory missing, file
+  /// not a SQLite database or corrupt, schema newer than this build, invalid parameters
+  /// (kInvalidArgument). A read-only file opens; writes then fail with kStorageError.
+  static Outcome open(const std::string& path, const SafetyCostParameters& parameters,
+                      std::unique_ptr<SafetyCostDatabase>* database);
+
+  ~SafetyCostDatabase();
+  SafetyCostDatabase(const SafetyCostDatabase&) = delete;
+  SafetyCostDatabase& operator=(const SafetyCostDatabase&) = delete;
+
+  /// Validates and stores a trial; fills its id, stamp, stiffness, safety_cost and source. Rejects
+  /// (kInvalidArgument, nothing stored) an empty label, non-finite or non-positive dF/dP, a given
+  /// stiffness that is non-finite, <= 0 or more than 2 % from dF/dP, a non-unit quaternion.
+  Outcome recordTrial(Trial* trial, MaterialEntry* updated = nullptr);
+
+  /// Manual safety cost for a label (>= 0, finite); overrides the trials until the label is reset.
+  Outcome setCost(const std::string& label, double safety_cost, MaterialEntry* updated = nullptr);
+
+  /// Manual stiffness (> 0, finite): stored as a trial with source "manual" (dF = k * 1 mm, dP = 1 mm).
+  Outcome setStiffness(const std::string& label, double stiffness, MaterialEntry* updated = nullptr);
+
+  /// One material; an unknown (never stored) label gives kOk with known = false.
+  Outcome get(const std::string& label, MaterialEntry* entry) const;
+
+  /// Every material, sorted by label.
+  Outcome list(std::vector<MaterialEntry>* entries) const;
+
+  /// Stored trials, oldest first; `label` "" = all labels.
+  Outcome trials(const std::string& label, std::vector<Trial>* trials) const;
+
+  /// Deletes one label ("" = all) with its trials after writing a YAML backup next to the database
+  /// file. `confirm` false -> kConfirmationRequired and nothing changes.
+  Outcome reset(bool confirm, const std::string& label, ResetReport* report);
+
+  /// Writes every material and trial to a YAML file (docs/safety_cost_database.md describes it).
+  /// An existing file is kept unless `overwrite`.
+  Outcome exportYaml(const std::string& path, bool overwrite, TransferReport* report) const;
+
+  /// Merges a YAML export: trials not already present (same label, stamp, dF, dP) are added, manual
+  /// costs are taken when the label has none. All or nothing: a bad file changes nothing.
+  Outcome importYaml(const std::string& path, TransferReport* report);
+
+  /// PRAGMA integrity_check; kOk with message "ok", else kStorageError with SQLite's answer.
+  Outcome integrityCheck() const;
+
+  const SafetyCostParameters& parameters() const { return parameters_; }
+  const std::string& path() const { return path_; }
+
+ private:
+  struct Connection;
+  SafetyCostDatabase(std::string path, SafetyCostParameters parameters, std::unique_ptr<Connection> connection);
+
+  std::string path_;
+  SafetyCostParameters parameters_;
+  std::unique_ptr<Connection> connection_;
+};
+
+}  // namespace safe_locomotion::safety
