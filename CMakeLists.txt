@@ -29,6 +29,9 @@ find_package(yaml-cpp REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(SQLITE3 REQUIRED sqlite3)
 
+# Python package src/safe_locomotion (node clients for tools and rostests); before generate_messages.
+catkin_python_setup()
+
 # ---- interfaces (msg/ srv/ action/) ----
 add_message_files(FILES
   AscertainmentResult.msg
@@ -67,6 +70,8 @@ catkin_package(
   LIBRARIES
     ${PROJECT_NAME}_safety
     ${PROJECT_NAME}_scenario
+    ${PROJECT_NAME}_terrain
+    ${PROJECT_NAME}_planner
   CATKIN_DEPENDS
     actionlib actionlib_msgs diagnostic_msgs diagnostic_updater geometry_msgs message_runtime roscpp sensor_msgs std_msgs tf2
     tf2_eigen tf2_geometry_msgs tf2_ros visualization_msgs

@@ -1,4 +1,5 @@
-"""Helpers shared by the safety_cost_db rostests: service proxies and killing the node by pid."""
+"""What the safety_cost_db rostests share beyond the client: killing the node by pid and waiting for
+roslaunch to respawn it."""
 import os
 import signal
 import time
@@ -6,45 +7,10 @@ import xmlrpc.client
 
 import rosgraph
 import rosnode
-import rospy
-from geometry_msgs.msg import PoseStamped
-
-from safe_locomotion.srv import (ExportDatabase, GetMaterialCost, ImportDatabase, ListMaterialCosts,
-                                 RecordTrial, ResetDatabase, SetMaterialCost)
-
-NODE = '/safety_cost_db'
+from safe_locomotion.safety_cost_client import SafetyCostClient as DbClient  # noqa: F401 (re-export)
 
 
-class DbClient:
-    """Service proxies of one safety_cost_db node."""
-
-    def __init__(self, node=NODE, timeout=30.0):
-        self.node = node
-        self.wait(timeout)
-        self.get = rospy.ServiceProxy(node + '/get', GetMaterialCost, persistent=False)
-        self.set = rospy.ServiceProxy(node + '/set', SetMaterialCost)
-        self.list = rospy.ServiceProxy(node + '/list', ListMaterialCosts)
-        self.record_trial = rospy.ServiceProxy(node + '/record_trial', RecordTrial)
-        self.reset = rospy.ServiceProxy(node + '/reset', ResetDatabase)
-        self.export = rospy.ServiceProxy(node + '/export', ExportDatabase)
-        self.import_ = rospy.ServiceProxy(node + '/import', ImportDatabase)
-
-    def wait(self, timeout=30.0):
-        rospy.wait_for_service(self.node + '/record_trial', timeout=timeout)
-
-    def record(self, label, delta_force, delta_position, stiffness=0.0, x=0.0):
-        foothold = PoseStamped()
-        foothold.header.frame_id = 'map'
-        foothold.pose.position.x = x
-        foothold.pose.orientation.w = 1.0
-        return self.record_trial(label=label, foothold=foothold, delta_force=delta_force,
-                                 delta_position=delta_position, stiffness=stiffness, source='rostest')
-
-    def costs(self):
-        return {m.label: m for m in self.list(include_trials=False, label='').table.materials}
-
-
-def node_pid(node=NODE):
+def node_pid(node):
     """Process id of a running node, from its XML-RPC API."""
     uri = rosnode.get_api_uri(rosgraph.Master('/db_test'), node, skip_cache=True)
     _, _, pid = xmlrpc.client.ServerProxy(uri).getPid('/db_test')
