@@ -83,12 +83,15 @@ set(CORE_INCLUDE_DIRS include ${EIGEN3_INCLUDE_DIR})
 # One file per module: the ROS-free core library, its gtests, and its benchmark.
 include(cmake/scenario.cmake)
 include(cmake/safety.cmake)
+include(cmake/control.cmake)
+include(cmake/sim.cmake)
 # ROS wrappers and nodes: one file per node family, after ros.cmake makes ROS headers visible.
 include(cmake/ros.cmake)
 # scripts/setup, demo and test are developer entry points run from the source tree, not installed tools
 # (installed tools are listed in catkin_install_python).
 #catkin_lint: ignore uninstalled_script
 include(cmake/nodes_safety_cost_db.cmake)
+include(cmake/nodes_chidori_sim.cmake)
 
 install(DIRECTORY include/${PROJECT_NAME}/
   DESTINATION ${CATKIN_PACKAGE_INCLUDE_DESTINATION}

@@ -28,9 +28,12 @@
   <depend>eigen</depend>
   <depend>yaml-cpp</depend>
   <depend>sqlite3</depend>
+  <depend>urdfdom</depend>
+  <depend>libode-dev</depend>
 
   <build_depend>message_generation</build_depend>
   <exec_depend>message_runtime</exec_depend>
+  <exec_depend>rviz</exec_depend>
 
   <test_depend>rostest</test_depend>
   <test_depend>gtest</test_depend>

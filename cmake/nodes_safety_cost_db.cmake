@@ -10,7 +10,6 @@ add_executable(safety_cost_db src/nodes/safety_cost_db_node.cpp)
 target_link_libraries(safety_cost_db ${PROJECT_NAME}_safety_ros ${catkin_LIBRARIES})
 
 if(CATKIN_ENABLE_TESTING)
-  find_package(rostest REQUIRED)
   add_rostest(test/ros/safety_cost_db.test)
   add_rostest(test/ros/safety_cost_db_durability.test)
   add_rostest(test/ros/safety_cost_db_bad_file.test)

@@ -1,0 +1,56 @@
+# Walking and stance controller of the chidori_sim driver (core library `control`). Units in brackets.
+# Every key is optional (the default is the value shown); unknown keys are an error.
+
+# Controller tick [s]. The driver runs the preview controller at its own 1 kHz tick, so no
+# interpolation is needed (preview horizon 1600 samples, a few microseconds per tick). 0.005 is the
+# library default for offline use.
+control_period: 0.001
+
+# Position of the robot's centre of gravity in the waist frame [m]; the waist is placed so that this
+# point follows the COG trajectory. urdf/chidori.urdf with straight legs: 0.02 m below the waist origin.
+cog_in_waist: [0.0, 0.0, -0.02]
+
+# ZMP preview control on the cart-table model (Kajita et al. 2003); Q, R and horizon as hrpsys-base.
+preview:
+  cog_height: 0.70        # z_c, COG height above the ground [m]; with urdf/chidori.urdf (straight-leg waist
+                          # height 0.78 m) 0.70 keeps every tick of walking, 0.08-0.10 m steps up and down and
+                          # turning inside the leg's reach and joint limits (test_control_walking_ik)
+  gravity: 9.80665        # g [m/s^2]
+  preview_time: 1.6       # preview horizon [s]
+  zmp_weight: 1.0         # Q, weight of the ZMP tracking error [-]
+  input_weight: 1.0e-6    # R, weight of the jerk increment [-]
+
+# Footstep timing and swing (per-goal overrides: ExecuteFootsteps step_time, double_support_ratio,
+# swing_height).
+gait:
+  step_time: 1.0                    # one step = double support + single support [s]
+  double_support_ratio: 0.2         # fraction of step_time in double support; the ZMP moves linearly [-]
+  swing_height: 0.05                # swing apex above the higher of the two footholds [m]
+  swing_horizontal_delay: 0.15      # fraction of the swing at each end that moves only vertically [-]
+  start_hold_time: 1.2              # ZMP held between the feet before the first shift [s]: the controller
+                                    # starts at rest and needs to see a change ~1.2 s ahead to avoid a jerk
+  initial_double_support_time: 0.8  # ZMP from between the feet onto the first support foot [s]
+  final_double_support_time: 0.8    # ZMP from the last support foot back to between the feet [s]
+  settle_time: 1.6                  # final hold while the COG settles (the walk ends after it) [s]
+  max_step_length: 0.6              # reject a footstep moving its sole farther than this [m]
+  max_step_height: 0.3              # reject a footstep changing its sole height more than this [m]
+
+# Quasi-static stance mode (foothold ascertainment): COG and swing sole move toward their targets at
+# bounded speed (StanceCommand's bounds override these when > 0).
+stance:
+  max_linear_velocity: 0.05     # default COG and sole speed bound [m/s]
+  max_angular_velocity: 0.25    # default sole rotation speed bound [rad/s]
+  position_tolerance: 1.0e-4    # "converged" when within this of the targets [m]
+  orientation_tolerance: 1.0e-3 # and this [rad]
+  max_cog_distance: 0.5         # reject a COG target farther (horizontally) from the support [m]
+  max_sole_distance: 0.6        # reject a swing sole target farther from the support sole [m]
+
+# Measured ZMP and support polygon from the feet's force/torque sensors.
+balance:
+  contact_force_threshold: 50.0  # a foot is in contact above this normal force [N] (hrpsys Stabilizer)
+
+# Leg inverse kinematics (analytic start, damped least-squares refinement).
+ik:
+  position_tolerance: 1.0e-6     # accepted position residual [m]; beyond it a pose is "unreachable"
+  orientation_tolerance: 1.0e-6  # accepted orientation residual [rad]
+  max_iterations: 100            # refinement iterations [-]

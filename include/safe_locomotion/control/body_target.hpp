@@ -1,0 +1,50 @@
+// The per-tick output of the walking and stance controllers: what the driver turns into joint
+// references with leg IK. ROS-free.
+#pragma once
+
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+
+#include <array>
+#include <cstdint>
+
+namespace safe_locomotion::control {
+
+/// A leg; numbered as Footstep.msg's LEFT / RIGHT.
+enum class Leg : std::uint8_t { kLeft = 0, kRight = 1 };
+
+/// The other leg.
+constexpr Leg otherLeg(Leg leg) { return leg == Leg::kLeft ? Leg::kRight : Leg::kLeft; }
+/// Index of a leg into per-leg arrays (0 left, 1 right).
+constexpr std::size_t index(Leg leg) { return static_cast<std::size_t>(leg); }
+
+/// Commanded body state at one controller tick, all in one fixed (world / odom) frame.
+struct BodyTarget {
+  double time{0.0};                                           ///< since the motion started [s]
+  Eigen::Vector3d cog{Eigen::Vector3d::Zero()};               ///< centre of gravity [m]
+  Eigen::Vector3d cog_velocity{Eigen::Vector3d::Zero()};      ///< [m/s]
+  Eigen::Vector3d cog_acceleration{Eigen::Vector3d::Zero()};  ///< [m/s^2]
+  Eigen::Vector3d zmp_reference{Eigen::Vector3d::Zero()};     ///< reference ZMP; z = ground height [m]
+  Eigen::Vector3d model_zmp{Eigen::Vector3d::Zero()};         ///< cart-table ZMP of the COG motion [m]
+  double waist_yaw{0.0};                                      ///< waist / torso yaw (mean foot yaw) [rad]
+  std::array<Eigen::Isometry3d, 2> sole{Eigen::Isometry3d::Identity(),
+                                        Eigen::Isometry3d::Identity()};  ///< sole frames, by index(Leg)
+  std::array<bool, 2> support{true, true};  ///< the leg is meant to bear weight, by index(Leg)
+  int step_index{-1};  ///< footstep being executed (0-based); -1 before the first and in stance mode
+
+  /// Waist orientation: yaw only, upright [-].
+  Eigen::Quaterniond waistOrientation() const {
+    return Eigen::Quaterniond(Eigen::AngleAxisd(waist_yaw, Eigen::Vector3d::UnitZ()));
+  }
+};
+
+/// Yaw of a pose's x axis projected on the horizontal plane [rad].
+double yawOf(const Eigen::Isometry3d& pose);
+/// Circular mean of two angles [rad].
+double meanYaw(double a, double b);
+/// Angle wrapped into (-pi, pi] [rad].
+double wrapAngle(double angle);
+/// True when the pose is finite and its rotation orthonormal within 1e-6.
+bool isValidPose(const Eigen::Isometry3d& pose);
+
+}  // namespace safe_locomotion::control

@@ -1,0 +1,143 @@
+// ODE simulation of the robot (from its URDF) in a scenario: soft per-material contacts under a
+// fixed grid of sole points, velocity-motor position servos, F/T sensors from joint feedback, IMU,
+// fall detection and ray-cast RGBD cameras. ROS-free; deterministic for a given scenario and seed.
+#pragma once
+
+#include "safe_locomotion/scenario/scenario.hpp"
+#include "safe_locomotion/sim/camera.hpp"
+#include "safe_locomotion/sim/robot_model.hpp"
+#include "safe_locomotion/sim/sim_config.hpp"
+
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+
+#include <functional>
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace safe_locomotion::sim {
+
+/// A 6-axis wrench.
+struct Wrench {
+  Eigen::Vector3d force{Eigen::Vector3d::Zero()};   ///< [N]
+  Eigen::Vector3d torque{Eigen::Vector3d::Zero()};  ///< [N m]
+};
+
+/// Reading of the waist IMU, in the IMU frame.
+struct ImuReading {
+  Eigen::Quaterniond orientation{Eigen::Quaterniond::Identity()};  ///< world from IMU frame
+  Eigen::Vector3d angular_velocity{Eigen::Vector3d::Zero()};       ///< [rad/s]
+  Eigen::Vector3d linear_acceleration{0.0, 0.0, 9.80665};          ///< specific force [m/s^2]
+};
+
+/// What the robot's own sensors report after a step (the controller's input).
+struct RobotState {
+  double time{0.0};                ///< simulated time [s]
+  Eigen::VectorXd q;               ///< joint positions, RobotModel::dofNames() order [rad]
+  Eigen::VectorXd dq;              ///< joint velocities [rad/s]
+  std::vector<Wrench> wrenches;    ///< per RobotConfig::force_sensors, in the sensor frame, on the leg
+  ImuReading imu;
+  bool fallen{false};
+};
+
+/// Called once per physics step before the step, with the sensors of the previous step; it may
+/// change the joint position references `q_ref` [rad] (dofNames() order).
+using ControlHook = std::function<void(const RobotState& state, Eigen::VectorXd& q_ref)>;
+
+class Simulator {
+ public:
+  /// Builds the world; throws ConfigError / RobotModelError on inconsistent inputs (unknown frame,
+  /// bad step, scenario material missing). Nothing is half-built on a throw.
+  Simulator(RobotModel model, SimConfig config, scenario::Scenario scenario);
+  ~Simulator();
+  Simulator(const Simulator&) = delete;
+  Simulator& operator=(const Simulator&) = delete;
+
+  /// Rebuilds the world from the current scenario: robot at the start pose, time 0.
+  void reset();
+  /// Replaces scenario and seed, then resets. On a throw the previous world stays.
+  void reset(scenario::Scenario scenario, std::uint32_t seed);
+
+  /// Advances one physics step of config().time_step [s].
+  void step();
+  /// Advances by `duration` [s], rounded to whole steps (<= 0: none); throws std::invalid_argument on NaN/Inf.
+  void run(double duration);
+  double time() const { return time_; }                  ///< [s]
+  std::uint64_t stepCount() const { return step_count_; }
+
+  const RobotModel& model() const { return model_; }
+  const SimConfig& config() const { return config_; }
+  const scenario::Scenario& scenario() const { return scenario_; }
+
+  /// Joint position references [rad], dofNames() order; throws std::invalid_argument on a wrong
+  /// size or a non-finite entry. Values are clamped to the URDF limits.
+  void setJointReferences(const Eigen::VectorXd& q_ref);
+  /// One joint's reference [rad]; false (and nothing changes) for an unknown joint or NaN.
+  bool setJointReference(const std::string& joint, double q_ref);
+  const Eigen::VectorXd& jointReferences() const { return q_ref_; }
+  /// Installs the per-step controller (empty function: none).
+  void setControlHook(ControlHook hook) { hook_ = std::move(hook); }
+
+  /// Welds the root link to the world where it is now (a test rig) or releases it.
+  void setBaseFixed(bool fixed);
+  /// Adds a force [N] at a world point [m] on a free object during the next step; false for an
+  /// unknown or fixed object.
+  bool applyObjectForce(const std::string& object, const Eigen::Vector3d& force, const Eigen::Vector3d& point);
+
+  /// Sensor state after the last step.
+  const RobotState& state() const { return state_; }
+  /// True once the waist fell below fall_waist_height or tilted beyond fall_tilt (latched until reset).
+  bool fallen() const { return state_.fallen; }
+
+  /// Ground-truth pose of a URDF link or frame in the world [m]; throws std::out_of_range if unknown.
+  Eigen::Isometry3d linkPose(const std::string& link) const;
+  /// Ground-truth poses of all links, RobotModel::links() order.
+  std::vector<Eigen::Isometry3d> linkPoses() const;
+  /// Ground-truth world pose of a scenario object [m]; throws std::out_of_range if unknown.
+  Eigen::Isometry3d objectPose(const std::string& object) const;
+  /// Total robot mass [kg].
+  double robotMass() const { return model_.totalMass(); }
+  /// Series stiffness the robot adds to any foothold, 1/k = 1/k_rubber + 1/k_leg [N/m].
+  double robotStiffness() const;
+  /// Number of sole contact points touching anything, per force sensor.
+  std::vector<int> soleContactCount() const;
+
+  /// The camera scene with every object at its current pose.
+  SceneView sceneView() const;
+  /// Number of cameras (RobotConfig::cameras).
+  std::size_t cameraCount() const { return cameras_.size(); }
+  /// Latest frame of camera i (rendered at its rate when cameras_enabled); empty before the first.
+  const CameraFrame& cameraFrame(std::size_t i) const { return frames_.at(i); }
+  /// Renders camera i now into its latest frame (whatever cameras_enabled says).
+  void renderCamera(std::size_t i);
+  /// Switches the rendering of camera i at its rate on or off (on by default when cameras_enabled);
+  /// a driver turns off cameras nobody listens to.
+  void setCameraActive(std::size_t i, bool active) { camera_active_.at(i) = active; }
+  /// Wall time spent rendering so far [s].
+  double cameraSeconds() const { return camera_seconds_; }
+
+ private:
+  struct World;  // ODE handles and the robot's bodies and joints
+  void build();
+  void readSensors();
+  void renderDueCameras();
+
+  RobotModel model_;
+  SimConfig config_;
+  scenario::Scenario scenario_;
+  std::unique_ptr<World> world_;
+  ControlHook hook_;
+  Eigen::VectorXd q_ref_;
+  RobotState state_;
+  double time_{0.0};
+  std::uint64_t step_count_{0};
+  std::vector<RayCastCamera> cameras_;
+  std::vector<int> camera_links_;
+  std::vector<CameraFrame> frames_;
+  std::vector<std::uint64_t> camera_steps_;  ///< steps between frames per camera
+  std::vector<bool> camera_active_;
+  double camera_seconds_{0.0};
+};
+
+}  // namespace safe_locomotion::sim

@@ -1,0 +1,183 @@
+#include "safe_locomotion/control/gait_plan.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+
+namespace safe_locomotion::control {
+namespace {
+
+bool finiteAtLeast(double value, double minimum) { return std::isfinite(value) && value >= minimum; }
+bool finiteAbove(double value, double minimum) { return std::isfinite(value) && value > minimum; }
+
+Eigen::Vector3d midpoint(const std::array<Eigen::Isometry3d, 2>& soles) {
+  return 0.5 * (soles[0].translation() + soles[1].translation());
+}
+
+// The sole must face down onto a walkable surface: its z axis at most 60 degrees from vertical.
+bool isUpright(const Eigen::Isometry3d& sole) { return sole.linear()(2, 2) > 0.5; }
+
+}  // namespace
+
+std::string validate(const GaitParameters& p) {
+  if (!finiteAbove(p.step_time, 0.0)) return "step_time must be a finite number > 0 [s]";
+  if (!(std::isfinite(p.double_support_ratio) && p.double_support_ratio > 0.0 && p.double_support_ratio < 1.0))
+    return "double_support_ratio must be in (0, 1) [-]";
+  if (!finiteAtLeast(p.swing_height, 0.0)) return "swing_height must be a finite number >= 0 [m]";
+  if (!(finiteAtLeast(p.swing_horizontal_delay, 0.0) && p.swing_horizontal_delay < 0.5))
+    return "swing_horizontal_delay must be in [0, 0.5) [-]";
+  if (!finiteAtLeast(p.start_hold_time, 0.0)) return "start_hold_time must be a finite number >= 0 [s]";
+  if (!finiteAbove(p.initial_double_support_time, 0.0))
+    return "initial_double_support_time must be a finite number > 0 [s]";
+  if (!finiteAbove(p.final_double_support_time, 0.0))
+    return "final_double_support_time must be a finite number > 0 [s]";
+  if (!finiteAtLeast(p.settle_time, 0.0)) return "settle_time must be a finite number >= 0 [s]";
+  if (!finiteAbove(p.max_step_length, 0.0)) return "max_step_length must be a finite number > 0 [m]";
+  if (!finiteAbove(p.max_step_height, 0.0)) return "max_step_height must be a finite number > 0 [m]";
+  return "";
+}
+
+std::string GaitPlan::build(const Eigen::Isometry3d& left_sole, const Eigen::Isometry3d& right_sole,
+                            const std::vector<Footstep>& steps, const GaitParameters& parameters,
+                            GaitPlan& plan) {
+  if (std::string error = validate(parameters); !error.empty()) return "gait parameters: " + error;
+  if (!isValidPose(left_sole) || !isValidPose(right_sole))
+    return "current sole poses must be finite rigid transforms";
+  std::array<Eigen::Isometry3d, 2> soles{left_sole, right_sole};
+  for (std::size_t i = 0; i < steps.size(); ++i) {
+    const Footstep& step = steps[i];
+    std::ostringstream where;
+    where << "footstep " << i << ": ";
+    if (step.leg != Leg::kLeft && step.leg != Leg::kRight) return where.str() + "leg must be LEFT or RIGHT";
+    if (!isValidPose(step.sole)) return where.str() + "sole pose must be a finite rigid transform";
+    if (!isUpright(step.sole)) return where.str() + "sole is tilted more than 60 degrees from horizontal";
+    const Eigen::Vector3d delta = step.sole.translation() - soles[index(step.leg)].translation();
+    if (delta.head<2>().norm() > parameters.max_step_length) {
+      where << "moves the sole " << delta.head<2>().norm() << " m, more than max_step_length "
+            << parameters.max_step_length << " m";
+      return where.str();
+    }
+    if (std::abs(delta.z()) > parameters.max_step_height) {
+      where << "changes the sole height by " << delta.z() << " m, more than max_step_height "
+            << parameters.max_step_height << " m";
+      return where.str();
+    }
+    soles[index(step.leg)] = step.sole;
+  }
+
+  GaitPlan result;
+  result.parameters_ = parameters;
+  result.steps_ = steps;
+  result.initial_soles_ = {left_sole, right_sole};
+  soles = result.initial_soles_;
+  const double double_support = parameters.step_time * parameters.double_support_ratio;
+  const double single_support = parameters.step_time - double_support;
+  double t = 0.0;
+  auto add = [&](PhaseType type, double duration, int step_index, const Eigen::Vector3d& zmp_begin,
+                 const Eigen::Vector3d& zmp_end) -> Phase& {
+    Phase phase;
+    phase.type = type;
+    phase.begin = t;
+    phase.end = t + duration;
+    phase.step_index = step_index;
+    phase.zmp_begin = zmp_begin;
+    phase.zmp_end = zmp_end;
+    phase.sole_begin = soles;
+    t = phase.end;
+    result.phases_.push_back(phase);
+    return result.phases_.back();
+  };
+
+  const int n = static_cast<int>(steps.size());
+  if (n > 0) {
+    const Leg first_support = otherLeg(steps[0].leg);
+    if (parameters.start_hold_time > 0.0)
+      add(PhaseType::kDoubleSupport, parameters.start_hold_time, 0, midpoint(soles), midpoint(soles));
+    add(PhaseType::kDoubleSupport, parameters.initial_double_support_time, 0, midpoint(soles),
+        soles[index(first_support)].translation());
+  }
+  for (int i = 0; i < n; ++i) {
+    const Footstep& step = steps[static_cast<std::size_t>(i)];
+    const Eigen::Vector3d support = soles[index(otherLeg(step.leg))].translation();
+    Phase& swing = add(PhaseType::kSingleSupport, single_support, i, support, support);
+    swing.swing_leg = step.leg;
+    swing.swing_target = step.sole;
+    soles[index(step.leg)] = step.sole;
+    if (i + 1 < n) {
+      const Leg next_support = otherLeg(steps[static_cast<std::size_t>(i + 1)].leg);
+      add(PhaseType::kDoubleSupport, double_support, i + 1, support, soles[index(next_support)].translation());
+    } else {
+      add(PhaseType::kDoubleSupport, parameters.final_double_support_time, n, support, midpoint(soles));
+    }
+  }
+  add(PhaseType::kSettle, parameters.settle_time, n, midpoint(soles), midpoint(soles));
+  // Ground height for the COG: each phase's target is its support sole's height in single support
+  // and the LOWER sole's in double support, so neither leg is stretched beyond its nominal length
+  // when the feet stand at different heights (the higher leg bends instead). Each change between
+  // two phases is a quintic spread over both of them, so the COG rises or sinks gently (a 0.08 m
+  // step within a 0.16 s double support alone would need ~2 g).
+  auto& phases = result.phases_;
+  for (Phase& phase : phases) {
+    phase.height_target = phase.type == PhaseType::kSingleSupport
+                              ? phase.sole_begin[index(otherLeg(phase.swing_leg))].translation().z()
+                              : std::min(phase.sole_begin[0].translation().z(), phase.sole_begin[1].translation().z());
+  }
+  plan = std::move(result);
+  return "";
+}
+
+std::size_t GaitPlan::phaseAt(double t) const {
+  // First phase whose end is beyond t; the last one for t at or past the end.
+  const auto it = std::upper_bound(phases_.begin(), phases_.end(), t,
+                                   [](double time, const Phase& phase) { return time < phase.end; });
+  return it == phases_.end() ? phases_.size() - 1 : static_cast<std::size_t>(it - phases_.begin());
+}
+
+double GaitPlan::walkEnd() const {
+  return phases_.empty() ? 0.0 : phases_.back().begin;
+}
+
+double GaitPlan::landingTime(std::size_t step) const {
+  for (const Phase& phase : phases_)
+    if (phase.type == PhaseType::kSingleSupport && phase.step_index == static_cast<int>(step)) return phase.end;
+  return walkEnd();
+}
+
+double GaitPlan::groundHeight(double t) const {
+  if (phases_.empty()) return std::min(initial_soles_[0].translation().z(), initial_soles_[1].translation().z());
+  double height = phases_.front().height_target;
+  for (std::size_t i = 0; i + 1 < phases_.size(); ++i) {
+    const double change = phases_[i + 1].height_target - phases_[i].height_target;
+    if (change == 0.0) continue;
+    const double begin = phases_[i].begin;
+    const double window = phases_[i + 1].end - begin;
+    height += change * quinticBlend(window > 0.0 ? (t - begin) / window : 1.0);
+  }
+  return height;
+}
+
+GaitPlanSample GaitPlan::sample(double t) const {
+  GaitPlanSample out;
+  if (phases_.empty()) {
+    out.sole = initial_soles_;
+    out.zmp = midpoint(initial_soles_);
+    out.ground_height = groundHeight(0.0);
+    return out;
+  }
+  const Phase& phase = phases_[phaseAt(t)];
+  const double length = phase.end - phase.begin;
+  const double tau = length > 0.0 ? std::clamp((t - phase.begin) / length, 0.0, 1.0) : 1.0;
+  out.step_index = phase.step_index;
+  out.sole = phase.sole_begin;
+  out.zmp = phase.zmp_begin + (phase.zmp_end - phase.zmp_begin) * tau;
+  out.ground_height = groundHeight(t);
+  if (phase.type == PhaseType::kSingleSupport) {
+    const SwingShape shape{parameters_.swing_height, parameters_.swing_horizontal_delay};
+    out.sole[index(phase.swing_leg)] =
+        swingSolePose(phase.sole_begin[index(phase.swing_leg)], phase.swing_target, shape, tau);
+    out.support[index(phase.swing_leg)] = false;
+  }
+  return out;
+}
+
+}  // namespace safe_locomotion::control

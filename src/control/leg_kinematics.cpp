@@ -1,0 +1,208 @@
+#include "safe_locomotion/control/leg_kinematics.hpp"
+
+#include <Eigen/Cholesky>
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+
+namespace safe_locomotion::control {
+namespace {
+
+using Vector6d = Eigen::Matrix<double, 6, 1>;
+
+Eigen::Matrix3d rotX(double a) { return Eigen::AngleAxisd(a, Eigen::Vector3d::UnitX()).toRotationMatrix(); }
+Eigen::Matrix3d rotY(double a) { return Eigen::AngleAxisd(a, Eigen::Vector3d::UnitY()).toRotationMatrix(); }
+
+// Joint axes in their own frames, chain order.
+const std::array<Eigen::Vector3d, kLegJoints>& jointAxes() {
+  static const std::array<Eigen::Vector3d, kLegJoints> axes{
+      Eigen::Vector3d::UnitZ(), Eigen::Vector3d::UnitX(), Eigen::Vector3d::UnitY(),
+      Eigen::Vector3d::UnitY(), Eigen::Vector3d::UnitY(), Eigen::Vector3d::UnitX()};
+  return axes;
+}
+
+// Offsets before each joint; the seventh is the sole offset.
+std::array<Eigen::Vector3d, kLegJoints + 1> offsets(const LegGeometry& g) {
+  return {g.hip_offset, g.hip_yaw_to_roll, g.hip_roll_to_pitch, g.thigh,
+          g.shank,      g.ankle_pitch_to_roll, g.ankle_to_sole};
+}
+
+// Rotation vector of R_target R_actual^T (the rotation still to go), in the waist frame [rad].
+Eigen::Vector3d rotationError(const Eigen::Matrix3d& target, const Eigen::Matrix3d& actual) {
+  const Eigen::AngleAxisd error(target * actual.transpose());
+  return error.axis() * error.angle();
+}
+
+Vector6d poseError(const Eigen::Isometry3d& target, const Eigen::Isometry3d& actual) {
+  Vector6d e;
+  e.head<3>() = target.translation() - actual.translation();
+  e.tail<3>() = rotationError(target.linear(), actual.linear());
+  return e;
+}
+
+bool withinTolerance(const Vector6d& e, const IkOptions& options) {
+  return e.head<3>().norm() <= options.position_tolerance && e.tail<3>().norm() <= options.orientation_tolerance;
+}
+
+}  // namespace
+
+const char* toString(IkStatus status) {
+  switch (status) {
+    case IkStatus::kOk: return "ok";
+    case IkStatus::kUnreachable: return "unreachable";
+    case IkStatus::kJointLimit: return "joint_limit";
+    case IkStatus::kInvalidInput: return "invalid_input";
+  }
+  return "unknown";
+}
+
+LegChainPose legChainPose(const LegGeometry& geometry, const LegJoints& q) {
+  const auto offset = offsets(geometry);
+  LegChainPose pose;
+  Eigen::Isometry3d frame = Eigen::Isometry3d::Identity();
+  for (int i = 0; i < kLegJoints; ++i) {
+    frame.translate(offset[static_cast<std::size_t>(i)]);
+    pose.joint_position[static_cast<std::size_t>(i)] = frame.translation();
+    pose.joint_axis[static_cast<std::size_t>(i)] = frame.linear() * jointAxes()[static_cast<std::size_t>(i)];
+    frame.rotate(Eigen::AngleAxisd(q(i), jointAxes()[static_cast<std::size_t>(i)]));
+  }
+  frame.translate(offset[kLegJoints]);
+  pose.sole = frame;
+  return pose;
+}
+
+Eigen::Isometry3d legForwardKinematics(const LegGeometry& geometry, const LegJoints& q) {
+  return legChainPose(geometry, q).sole;
+}
+
+Eigen::Matrix<double, 6, 6> legJacobian(const LegGeometry& geometry, const LegJoints& q) {
+  const LegChainPose pose = legChainPose(geometry, q);
+  Eigen::Matrix<double, 6, 6> J;
+  for (std::size_t i = 0; i < kLegJoints; ++i) {
+    const Eigen::Vector3d& a = pose.joint_axis[i];
+    J.block<3, 1>(0, static_cast<Eigen::Index>(i)) = a.cross(pose.sole.translation() - pose.joint_position[i]);
+    J.block<3, 1>(3, static_cast<Eigen::Index>(i)) = a;
+  }
+  return J;
+}
+
+LegJoints analyticLegIk(const LegGeometry& g, const Eigen::Isometry3d& sole_in_waist) {
+  const Eigen::Matrix3d R7 = sole_in_waist.linear();
+  // Hip point (where the hip axes meet) and ankle point (where the ankle axes meet).
+  const Eigen::Vector3d hip = g.hip_offset + g.hip_yaw_to_roll + g.hip_roll_to_pitch;
+  const Eigen::Vector3d ankle =
+      sole_in_waist.translation() - R7 * (g.ankle_to_sole + g.ankle_pitch_to_roll);
+  const double A = g.thigh.norm();
+  const double B = g.shank.norm();
+
+  const Eigen::Vector3d r = R7.transpose() * (hip - ankle);  // ankle -> hip in the sole frame
+  const double C = std::max(r.norm(), 1e-9);
+  const double c_knee = std::clamp((C * C - A * A - B * B) / (2.0 * A * B), -1.0, 1.0);
+  LegJoints q;
+  q(3) = std::acos(c_knee);
+  const double ankle_offset = std::asin(std::clamp(A * std::sin(M_PI - q(3)) / C, -1.0, 1.0));
+  double roll = std::atan2(r.y(), r.z());
+  if (roll > M_PI / 2) roll -= M_PI;
+  if (roll < -M_PI / 2) roll += M_PI;
+  q(5) = roll;
+  q(4) = -std::atan2(r.x(), std::copysign(std::hypot(r.y(), r.z()), r.z())) - ankle_offset;
+  const Eigen::Matrix3d R = R7 * rotX(q(5)).transpose() * rotY(q(3) + q(4)).transpose();
+  q(0) = std::atan2(-R(0, 1), R(1, 1));
+  q(1) = std::atan2(R(2, 1), -R(0, 1) * std::sin(q(0)) + R(1, 1) * std::cos(q(0)));
+  q(2) = std::atan2(-R(2, 0), R(2, 2));
+  return q;
+}
+
+IkResult solveLegIk(const LegGeometry& geometry, const Eigen::Isometry3d& sole_in_waist,
+                    const IkOptions& options, const LegJoints* seed) {
+  IkResult result;
+  if (seed) result.joints = *seed;
+  if (std::string error = validate(geometry); !error.empty()) {
+    result.message = "invalid leg geometry: " + error;
+    return result;
+  }
+  if (!isValidPose(sole_in_waist)) {
+    result.message = "target sole pose is not a finite rigid transform";
+    return result;
+  }
+  if (seed && !seed->allFinite()) {
+    result.message = "seed joint angles are not finite";
+    return result;
+  }
+
+  LegJoints q = analyticLegIk(geometry, sole_in_waist);
+  Vector6d e = poseError(sole_in_waist, legForwardKinematics(geometry, q));
+  if (seed) {
+    const Vector6d e_seed = poseError(sole_in_waist, legForwardKinematics(geometry, *seed));
+    if (e_seed.norm() < e.norm()) {
+      q = *seed;
+      e = e_seed;
+    }
+  }
+
+  // Levenberg-Marquardt on the exact chain: exact when the analytic start already is, and it finds
+  // the closest pose when the target is out of reach.
+  double lambda = 1e-6;
+  int iteration = 0;
+  for (; iteration < options.max_iterations && !withinTolerance(e, options); ++iteration) {
+    const Eigen::Matrix<double, 6, 6> J = legJacobian(geometry, q);
+    const Eigen::Matrix<double, 6, 6> JJt = J * J.transpose();
+    bool improved = false;
+    while (lambda < 1e3) {
+      const Vector6d dq = J.transpose() * (JJt + lambda * lambda * Eigen::Matrix<double, 6, 6>::Identity()).ldlt().solve(e);
+      const LegJoints candidate = q + dq;
+      const Vector6d e_candidate = poseError(sole_in_waist, legForwardKinematics(geometry, candidate));
+      if (e_candidate.norm() < e.norm()) {
+        q = candidate;
+        e = e_candidate;
+        lambda = std::max(lambda * 0.3, 1e-9);
+        improved = true;
+        break;
+      }
+      lambda *= 10.0;
+    }
+    if (!improved) break;  // at a least-squares minimum: the closest pose there is
+  }
+  for (int i = 0; i < kLegJoints; ++i) q(i) = wrapAngle(q(i));
+
+  result.joints = q;
+  result.iterations = iteration;
+  const Vector6d final_error = poseError(sole_in_waist, legForwardKinematics(geometry, q));
+  result.position_error = final_error.head<3>().norm();
+  result.orientation_error = final_error.tail<3>().norm();
+  std::ostringstream message;
+  if (!withinTolerance(final_error, options)) {
+    result.status = IkStatus::kUnreachable;
+    message << "sole pose out of reach: closest pose misses by " << result.position_error << " m and "
+            << result.orientation_error << " rad";
+    result.message = message.str();
+    return result;
+  }
+  for (int i = 0; i < kLegJoints; ++i) {
+    if (q(i) < geometry.lower(i) - options.limit_margin || q(i) > geometry.upper(i) + options.limit_margin) {
+      result.status = IkStatus::kJointLimit;
+      result.limit_joint = i;
+      message << geometry.joint_names[static_cast<std::size_t>(i)] << " would be at " << q(i)
+              << " rad, outside [" << geometry.lower(i) << ", " << geometry.upper(i) << "] rad";
+      result.message = message.str();
+      return result;
+    }
+  }
+  result.status = IkStatus::kOk;
+  return result;
+}
+
+IkResult solveLegIkWorld(const LegGeometry& geometry, const Eigen::Isometry3d& waist_in_world,
+                         const Eigen::Isometry3d& sole_in_world, const IkOptions& options,
+                         const LegJoints* seed) {
+  if (!isValidPose(waist_in_world)) {
+    IkResult result;
+    if (seed) result.joints = *seed;
+    result.message = "waist pose is not a finite rigid transform";
+    return result;
+  }
+  return solveLegIk(geometry, waist_in_world.inverse(Eigen::Isometry) * sole_in_world, options, seed);
+}
+
+}  // namespace safe_locomotion::control

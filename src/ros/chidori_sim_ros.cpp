@@ -1,0 +1,434 @@
+// chidori_sim wiring: parameters, publishers, services and the paced stepping loop.
+#include "safe_locomotion/ros/chidori_sim_ros.hpp"
+
+#include <geometry_msgs/TransformStamped.h>
+#include <geometry_msgs/WrenchStamped.h>
+#include <rosgraph_msgs/Clock.h>
+#include <safe_locomotion/Status.h>
+#include <sensor_msgs/CameraInfo.h>
+#include <sensor_msgs/Image.h>
+#include <sensor_msgs/Imu.h>
+#include <sensor_msgs/image_encodings.h>
+#include <std_msgs/Bool.h>
+#include <tf2_eigen/tf2_eigen.h>
+
+#include <cmath>
+#include <cstring>
+
+namespace safe_locomotion {
+namespace {
+
+geometry_msgs::TransformStamped transformMsg(const Eigen::Isometry3d& t, const std::string& parent,
+                                             const std::string& child, const ros::Time& stamp) {
+  geometry_msgs::TransformStamped msg = tf2::eigenToTransform(t);
+  msg.header.stamp = stamp;
+  msg.header.frame_id = parent;
+  msg.child_frame_id = child;
+  return msg;
+}
+
+Status status(std::uint8_t code, const std::string& message) {
+  Status s;
+  s.code = code;
+  s.message = message;
+  return s;
+}
+
+std::uint64_t everySteps(double rate, double time_step) {
+  return std::max<std::uint64_t>(1, static_cast<std::uint64_t>(std::llround(1.0 / (rate * time_step))));
+}
+
+sensor_msgs::CameraInfo cameraInfo(const sim::CameraIntrinsics& k, const std_msgs::Header& header) {
+  sensor_msgs::CameraInfo info;
+  info.header = header;
+  info.width = k.width;
+  info.height = k.height;
+  info.distortion_model = "plumb_bob";
+  info.D.assign(5, 0.0);
+  info.K = {k.fx, 0.0, k.cx, 0.0, k.fy, k.cy, 0.0, 0.0, 1.0};
+  info.R = {1.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 1.0};
+  info.P = {k.fx, 0.0, k.cx, 0.0, 0.0, k.fy, k.cy, 0.0, 0.0, 0.0, 1.0, 0.0};
+  return info;
+}
+
+}  // namespace
+
+ChidoriSimRos::ChidoriSimRos(ros::NodeHandle nh, ros::NodeHandle private_nh)
+    : nh_(std::move(nh)), private_nh_(std::move(private_nh)) {
+  if (!loadParams()) return;
+  advertise();
+  diagnostics_.setHardwareID("chidori_sim");
+  diagnostics_.add("simulation", this, &ChidoriSimRos::diagnose);
+  rate_wall_ = ros::WallTime::now();
+  publishStaticTransforms();
+  publishClock();
+  publishState();
+  configured_ = true;
+  ROS_INFO_STREAM_NAMED("chidori_sim", "chidori_sim: world '" << sim_->scenario().name << "', "
+                                                                << sim_->robotMass() << " kg robot, step "
+                                                                << sim_->config().time_step << " s, real-time factor "
+                                                                << real_time_factor_ << (paused_ ? " (paused)" : ""));
+}
+
+bool ChidoriSimRos::loadWorld(const std::string& path, scenario::Scenario& scenario, std::string& error) const {
+  try {
+    scenario = scenario::loadScenario(path);
+    return true;
+  } catch (const std::exception& e) {
+    error = e.what();
+    return false;
+  }
+}
+
+bool ChidoriSimRos::loadParams() {
+  private_nh_.param<std::string>("urdf", urdf_path_, "");
+  private_nh_.param<std::string>("robot_config", robot_config_path_, "");
+  private_nh_.param<std::string>("sim_config", sim_config_path_, "");
+  private_nh_.param<std::string>("world", world_path_, "");
+  private_nh_.param("real_time_factor", real_time_factor_, 1.0);
+  private_nh_.param("state_rate", state_rate_, 100.0);
+  private_nh_.param("sensor_rate", sensor_rate_, 1000.0);
+  private_nh_.param("clock_rate", clock_rate_, 1000.0);
+  private_nh_.param("paused", paused_, false);
+  private_nh_.param<std::string>("map_frame", map_frame_, "map");
+  private_nh_.param<std::string>("odom_frame", odom_frame_, "odom");
+  int seed = -1;
+  private_nh_.param("seed", seed, -1);
+
+  const auto fail = [](const std::string& why) {
+    ROS_ERROR_STREAM_NAMED("chidori_sim", "chidori_sim: " << why);
+    return false;
+  };
+  if (urdf_path_.empty()) return fail("~urdf (path of urdf/chidori.urdf) is required");
+  if (world_path_.empty()) return fail("~world (a config/worlds/*.yaml file) is required");
+  if (!(real_time_factor_ >= 0.0) || !std::isfinite(real_time_factor_)) return fail("~real_time_factor must be >= 0");
+  for (const auto& [name, rate] : {std::pair<const char*, double>{"state_rate", state_rate_},
+                                   {"sensor_rate", sensor_rate_}, {"clock_rate", clock_rate_}}) {
+    if (!(rate > 0.0) || !std::isfinite(rate)) return fail(std::string("~") + name + " must be > 0 [Hz]");
+  }
+  if (seed < -1) return fail("~seed must be >= 0 (or -1: the sim config's)");
+  try {
+    sim::SimConfig config;
+    if (!robot_config_path_.empty()) sim::loadRobotConfig(robot_config_path_, config.robot);
+    if (!sim_config_path_.empty()) sim::loadSimConfig(sim_config_path_, config);
+    if (seed >= 0) config.seed = static_cast<std::uint32_t>(seed);
+    scenario::Scenario scenario;
+    std::string error;
+    if (!loadWorld(world_path_, scenario, error)) return fail(error);
+    sim_ = std::make_unique<sim::Simulator>(sim::RobotModel::fromFile(urdf_path_), config, std::move(scenario));
+  } catch (const std::exception& e) {
+    return fail(e.what());
+  }
+  const double h = sim_->config().time_step;
+  state_every_ = everySteps(state_rate_, h);
+  sensor_every_ = everySteps(sensor_rate_, h);
+  clock_every_ = everySteps(clock_rate_, h);
+  return true;
+}
+
+void ChidoriSimRos::advertise() {
+  clock_pub_ = nh_.advertise<rosgraph_msgs::Clock>("/clock", 10);
+  joint_state_pub_ = nh_.advertise<sensor_msgs::JointState>("joint_states", 10);
+  imu_pub_ = nh_.advertise<sensor_msgs::Imu>("imu", 10);
+  fallen_pub_ = private_nh_.advertise<std_msgs::Bool>("fallen", 1, true);
+  for (const sim::ForceSensorConfig& fs : sim_->config().robot.force_sensors) {
+    wrench_pubs_.push_back(nh_.advertise<geometry_msgs::WrenchStamped>(fs.name, 10));
+  }
+  for (const sim::CameraConfig& c : sim_->config().robot.cameras) {
+    CameraPublishers p;
+    p.rgb = nh_.advertise<sensor_msgs::Image>(c.name + "/rgb/image_raw", 2);
+    p.rgb_info = nh_.advertise<sensor_msgs::CameraInfo>(c.name + "/rgb/camera_info", 2);
+    p.depth = nh_.advertise<sensor_msgs::Image>(c.name + "/depth/image_raw", 2);
+    p.depth_info = nh_.advertise<sensor_msgs::CameraInfo>(c.name + "/depth/camera_info", 2);
+    p.label = nh_.advertise<sensor_msgs::Image>(c.name + "/labels/image_raw", 2);
+    camera_pubs_.push_back(p);
+  }
+  published_frames_.assign(sim_->cameraCount(), 0);
+  joint_reference_sub_ = nh_.subscribe("joint_references", 10, &ChidoriSimRos::onJointReferences, this);
+  reset_srv_ = private_nh_.advertiseService("reset", &ChidoriSimRos::onReset, this);
+  step_srv_ = private_nh_.advertiseService("step", &ChidoriSimRos::onStep, this);
+  std_msgs::Bool fallen;
+  fallen.data = false;
+  fallen_pub_.publish(fallen);
+}
+
+void ChidoriSimRos::publishStaticTransforms() {
+  // map -> odom is the identity (odometry is ground truth); fixed URDF joints never move.
+  std::vector<geometry_msgs::TransformStamped> transforms;
+  const ros::Time stamp(sim_->time());
+  transforms.push_back(transformMsg(Eigen::Isometry3d::Identity(), map_frame_, odom_frame_, stamp));
+  const sim::RobotModel& model = sim_->model();
+  for (const sim::JointInfo& joint : model.joints()) {
+    if (joint.type != sim::JointInfo::Type::kFixed) continue;
+    transforms.push_back(transformMsg(joint.origin, model.links()[joint.parent_link].name,
+                                      model.links()[joint.child_link].name, stamp));
+  }
+  static_broadcaster_.sendTransform(transforms);
+}
+
+void ChidoriSimRos::run() {
+  pace_wall_start_ = ros::WallTime::now();
+  pace_sim_start_ = sim_->time();
+  while (ros::ok()) {
+    ros::spinOnce();
+    if (paused_) {
+      ros::WallDuration(0.001).sleep();
+      pace_wall_start_ = ros::WallTime::now();
+      pace_sim_start_ = sim_->time();
+      continue;
+    }
+    if (real_time_factor_ > 0.0) {
+      const double ahead = (sim_->time() - pace_sim_start_) / real_time_factor_ -
+                           (ros::WallTime::now() - pace_wall_start_).toSec();
+      if (ahead > 0.0) {
+        ros::WallDuration(std::min(ahead, 0.01)).sleep();
+        continue;
+      }
+    }
+    stepOnce();
+  }
+}
+
+void ChidoriSimRos::stepOnce() {
+  // Render only the cameras someone listens to (camera_info alone keeps a camera on too).
+  if (sim_->stepCount() % state_every_ == 0) {
+    for (std::size_t c = 0; c < camera_pubs_.size(); ++c) {
+      const CameraPublishers& p = camera_pubs_[c];
+      sim_->setCameraActive(c, p.rgb.getNumSubscribers() + p.depth.getNumSubscribers() + p.label.getNumSubscribers() +
+                                   p.rgb_info.getNumSubscribers() + p.depth_info.getNumSubscribers() > 0);
+    }
+  }
+  sim_->step();
+  const std::uint64_t n = sim_->stepCount();
+  if (n % clock_every_ == 0) publishClock();
+  if (n % sensor_every_ == 0) publishSensors();
+  if (n % state_every_ == 0) {
+    publishState();
+    const double wall = (ros::WallTime::now() - rate_wall_).toSec();
+    if (wall >= 1.0) {
+      measured_rtf_ = (sim_->time() - rate_sim_) / wall;
+      rate_wall_ = ros::WallTime::now();
+      rate_sim_ = sim_->time();
+    }
+    diagnostics_.update();
+  }
+  publishCameras();
+  for (const auto& callback : step_callbacks_) callback(*sim_);
+  if (sim_->fallen() && !fallen_published_) {
+    std_msgs::Bool fallen;
+    fallen.data = true;
+    fallen_pub_.publish(fallen);
+    fallen_published_ = true;
+    ROS_WARN_STREAM_NAMED("chidori_sim", "chidori_sim: the robot fell at t = " << sim_->time() << " s");
+  }
+}
+
+void ChidoriSimRos::publishClock() {
+  rosgraph_msgs::Clock clock;
+  clock.clock = ros::Time(sim_->time());
+  clock_pub_.publish(clock);
+}
+
+void ChidoriSimRos::publishState() {
+  const ros::Time stamp(sim_->time());
+  const sim::RobotModel& model = sim_->model();
+  const sim::RobotState& state = sim_->state();
+  sensor_msgs::JointState joints;
+  joints.header.stamp = stamp;
+  joints.name = model.dofNames();
+  joints.position.assign(state.q.data(), state.q.data() + state.q.size());
+  joints.velocity.assign(state.dq.data(), state.dq.data() + state.dq.size());
+  joint_state_pub_.publish(joints);
+
+  // odom -> base_link from the ground truth; each movable joint from its measured position.
+  std::vector<geometry_msgs::TransformStamped> transforms;
+  transforms.push_back(transformMsg(sim_->linkPose(model.links()[0].name), odom_frame_, model.links()[0].name, stamp));
+  for (const sim::JointInfo& joint : model.joints()) {
+    if (joint.type == sim::JointInfo::Type::kFixed) continue;
+    Eigen::Isometry3d motion = Eigen::Isometry3d::Identity();
+    const double q = state.q[joint.dof_index];
+    if (joint.type == sim::JointInfo::Type::kRevolute) {
+      motion.linear() = Eigen::AngleAxisd(q, joint.axis).toRotationMatrix();
+    } else {
+      motion.translation() = q * joint.axis;
+    }
+    transforms.push_back(transformMsg(joint.origin * motion, model.links()[joint.parent_link].name,
+                                      model.links()[joint.child_link].name, stamp));
+  }
+  tf_broadcaster_.sendTransform(transforms);
+}
+
+void ChidoriSimRos::publishSensors() {
+  const ros::Time stamp(sim_->time());
+  const sim::RobotState& state = sim_->state();
+  const auto& sensors = sim_->config().robot.force_sensors;
+  for (std::size_t i = 0; i < sensors.size() && i < state.wrenches.size(); ++i) {
+    geometry_msgs::WrenchStamped w;
+    w.header.stamp = stamp;
+    w.header.frame_id = sensors[i].frame;
+    w.wrench.force.x = state.wrenches[i].force.x();
+    w.wrench.force.y = state.wrenches[i].force.y();
+    w.wrench.force.z = state.wrenches[i].force.z();
+    w.wrench.torque.x = state.wrenches[i].torque.x();
+    w.wrench.torque.y = state.wrenches[i].torque.y();
+    w.wrench.torque.z = state.wrenches[i].torque.z();
+    wrench_pubs_[i].publish(w);
+  }
+  sensor_msgs::Imu imu;
+  imu.header.stamp = stamp;
+  imu.header.frame_id = sim_->config().robot.imu_frame;
+  imu.orientation = tf2::toMsg(state.imu.orientation);
+  imu.angular_velocity.x = state.imu.angular_velocity.x();
+  imu.angular_velocity.y = state.imu.angular_velocity.y();
+  imu.angular_velocity.z = state.imu.angular_velocity.z();
+  imu.linear_acceleration.x = state.imu.linear_acceleration.x();
+  imu.linear_acceleration.y = state.imu.linear_acceleration.y();
+  imu.linear_acceleration.z = state.imu.linear_acceleration.z();
+  const double gyro_var = std::pow(sim_->config().gyro_noise, 2);
+  const double accel_var = std::pow(sim_->config().accel_noise, 2);
+  for (int i = 0; i < 3; ++i) {
+    imu.angular_velocity_covariance[4 * i] = gyro_var;
+    imu.linear_acceleration_covariance[4 * i] = accel_var;
+    imu.orientation_covariance[4 * i] = 1e-6;  // ground truth
+  }
+  imu_pub_.publish(imu);
+}
+
+void ChidoriSimRos::publishCameras() {
+  for (std::size_t c = 0; c < sim_->cameraCount(); ++c) {
+    const sim::CameraFrame& frame = sim_->cameraFrame(c);
+    if (frame.sequence == published_frames_[c]) continue;
+    published_frames_[c] = frame.sequence;
+    const CameraPublishers& p = camera_pubs_[c];
+    std_msgs::Header header;
+    header.stamp = ros::Time(frame.stamp);
+    header.frame_id = sim_->config().robot.cameras[c].frame;
+    header.seq = static_cast<std::uint32_t>(frame.sequence);
+    const std::uint32_t w = frame.intrinsics.width;
+    const std::uint32_t h = frame.intrinsics.height;
+    if (p.rgb.getNumSubscribers() > 0) {
+      sensor_msgs::Image rgb;
+      rgb.header = header;
+      rgb.width = w, rgb.height = h, rgb.encoding = sensor_msgs::image_encodings::RGB8, rgb.step = 3 * w;
+      rgb.data = frame.rgb;
+      p.rgb.publish(rgb);
+    }
+    if (p.depth.getNumSubscribers() > 0) {
+      sensor_msgs::Image depth;
+      depth.header = header;
+      depth.width = w, depth.height = h, depth.encoding = sensor_msgs::image_encodings::TYPE_32FC1, depth.step = 4 * w;
+      depth.data.resize(depth.step * h);
+      std::memcpy(depth.data.data(), frame.depth.data(), depth.data.size());
+      p.depth.publish(depth);
+    }
+    if (p.label.getNumSubscribers() > 0) {
+      sensor_msgs::Image label;
+      label.header = header;
+      label.width = w, label.height = h, label.encoding = sensor_msgs::image_encodings::MONO8, label.step = w;
+      label.data = frame.label;
+      p.label.publish(label);
+    }
+    const sensor_msgs::CameraInfo info = cameraInfo(frame.intrinsics, header);
+    p.rgb_info.publish(info);
+    p.depth_info.publish(info);
+  }
+}
+
+void ChidoriSimRos::diagnose(diagnostic_updater::DiagnosticStatusWrapper& status) {
+  if (sim_->fallen()) {
+    status.summary(diagnostic_msgs::DiagnosticStatus::WARN, "the robot has fallen; call ~reset");
+  } else if (paused_) {
+    status.summary(diagnostic_msgs::DiagnosticStatus::OK, "paused");
+  } else if (real_time_factor_ > 0.0 && measured_rtf_ < 0.9 * real_time_factor_) {
+    status.summary(diagnostic_msgs::DiagnosticStatus::WARN, "slower than the requested real-time factor");
+  } else {
+    status.summary(diagnostic_msgs::DiagnosticStatus::OK, "running");
+  }
+  status.add("world", sim_->scenario().name);
+  status.add("sim_time [s]", sim_->time());
+  status.add("real_time_factor (measured)", measured_rtf_);
+  status.add("real_time_factor (requested, 0 = max)", real_time_factor_);
+  status.add("camera render time [s]", sim_->cameraSeconds());
+}
+
+void ChidoriSimRos::onJointReferences(const sensor_msgs::JointState::ConstPtr& message) {
+  // All or nothing: a message with one bad entry changes no reference.
+  if (message->name.size() != message->position.size()) {
+    ROS_WARN_THROTTLE_NAMED(1.0, "chidori_sim", "joint_references: %zu names but %zu positions; ignored",
+                            message->name.size(), message->position.size());
+    return;
+  }
+  for (std::size_t i = 0; i < message->name.size(); ++i) {
+    if (sim_->model().dofIndex(message->name[i]) < 0 || !std::isfinite(message->position[i])) {
+      ROS_WARN_THROTTLE_NAMED(1.0, "chidori_sim", "joint_references: bad entry '%s' = %f; message ignored",
+                              message->name[i].c_str(), message->position[i]);
+      return;
+    }
+  }
+  for (std::size_t i = 0; i < message->name.size(); ++i) {
+    sim_->setJointReference(message->name[i], message->position[i]);
+  }
+}
+
+bool ChidoriSimRos::onReset(ResetSimulation::Request& request, ResetSimulation::Response& response) {
+  const std::string path = request.world.empty() ? world_path_ : request.world;
+  scenario::Scenario scenario;
+  std::string error;
+  if (!loadWorld(path, scenario, error)) {
+    response.status = status(Status::NOT_FOUND, "cannot load world: " + error);
+    return true;
+  }
+  const std::uint32_t seed = request.seed == 0 ? sim_->config().seed : request.seed;
+  try {
+    sim_->reset(std::move(scenario), seed);
+  } catch (const std::exception& e) {
+    response.status = status(Status::INVALID_ARGUMENT, std::string("world rejected, previous world kept: ") + e.what());
+    return true;
+  }
+  world_path_ = path;
+  published_frames_.assign(sim_->cameraCount(), 0);
+  fallen_published_ = false;
+  std_msgs::Bool fallen;
+  fallen.data = false;
+  fallen_pub_.publish(fallen);
+  pace_wall_start_ = ros::WallTime::now();
+  pace_sim_start_ = sim_->time();
+  rate_wall_ = ros::WallTime::now();
+  rate_sim_ = sim_->time();
+  publishClock();
+  publishState();
+  response.status = status(Status::OK, "world '" + sim_->scenario().name + "' loaded, seed " + std::to_string(seed));
+  return true;
+}
+
+bool ChidoriSimRos::onStep(StepSimulation::Request& request, StepSimulation::Response& response) {
+  switch (request.command) {
+    case StepSimulation::Request::PAUSE:
+      paused_ = true;
+      response.status = status(Status::OK, "paused");
+      break;
+    case StepSimulation::Request::RESUME:
+      paused_ = false;
+      response.status = status(Status::OK, "running");
+      break;
+    case StepSimulation::Request::STEP:
+      if (!paused_) {
+        response.status = status(Status::BUSY, "pause the simulation before stepping it");
+        break;
+      }
+      if (request.steps > 600000) {
+        response.status = status(Status::INVALID_ARGUMENT, "at most 600000 steps per call");
+        break;
+      }
+      for (std::uint32_t i = 0; i < request.steps; ++i) stepOnce();
+      publishClock();
+      response.status = status(Status::OK, "stepped " + std::to_string(request.steps));
+      break;
+    default:
+      response.status = status(Status::INVALID_ARGUMENT, "command must be PAUSE (0), RESUME (1) or STEP (2)");
+  }
+  response.sim_time = ros::Time(sim_->time());
+  return true;
+}
+
+}  // namespace safe_locomotion

@@ -1,0 +1,159 @@
+// The ODE world behind sim::Simulator (private to src/sim): handles, the robot's bodies and
+// joints, the environment's geoms, and the steps that build and collide them.
+#pragma once
+
+#include "safe_locomotion/scenario/scenario.hpp"
+#include "safe_locomotion/sim/camera.hpp"
+#include "safe_locomotion/sim/contact_model.hpp"
+#include "safe_locomotion/sim/robot_model.hpp"
+#include "safe_locomotion/sim/sim_config.hpp"
+
+#include <ode/ode.h>
+
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+
+#include <map>
+#include <mutex>
+#include <random>
+#include <vector>
+
+namespace safe_locomotion::sim::detail {
+
+/// dInitODE2 once per process.
+inline void initOdeOnce() {
+  static std::once_flag flag;
+  std::call_once(flag, [] { dInitODE2(0); });
+}
+
+inline Eigen::Matrix3d toEigen(const dReal* r) {
+  Eigen::Matrix3d m;
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j) m(i, j) = r[i * 4 + j];
+  return m;
+}
+
+inline void toOde(const Eigen::Matrix3d& m, dMatrix3 r) {
+  for (int i = 0; i < 3; ++i) {
+    for (int j = 0; j < 3; ++j) r[i * 4 + j] = m(i, j);
+    r[i * 4 + 3] = 0.0;
+  }
+}
+
+inline Eigen::Vector3d toEigen3(const dReal* v) { return {v[0], v[1], v[2]}; }
+
+inline Eigen::Isometry3d bodyPose(dBodyID body) {
+  Eigen::Isometry3d t = Eigen::Isometry3d::Identity();
+  t.linear() = toEigen(dBodyGetRotation(body));
+  t.translation() = toEigen3(dBodyGetPosition(body));
+  return t;
+}
+
+inline void setBodyPose(dBodyID body, const Eigen::Isometry3d& pose) {
+  dMatrix3 r;
+  toOde(pose.linear(), r);
+  dBodySetRotation(body, r);
+  dBodySetPosition(body, pose.translation().x(), pose.translation().y(), pose.translation().z());
+}
+
+inline Eigen::Isometry3d planarPose(const scenario::Pose2D& p, double z) {
+  Eigen::Isometry3d t = Eigen::Isometry3d::Identity();
+  t.linear() = Eigen::AngleAxisd(p.yaw, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+  t.translation() = Eigen::Vector3d(p.x, p.y, z);
+  return t;
+}
+
+
+struct OdeWorld {
+  dWorldID world{nullptr};
+  dSpaceID space{nullptr};
+  dJointGroupID contacts{nullptr};
+
+  // Robot: one body per group of links joined by fixed joints.
+  std::vector<dBodyID> bodies;
+  std::vector<Eigen::Vector3d> group_com;      ///< COM in the group's root-link frame
+  std::vector<double> group_mass;
+  std::vector<int> link_group;                 ///< per link
+  std::vector<Eigen::Isometry3d> link_in_group;  ///< link frame in the group's root-link frame
+  /// How a movable joint is simulated: its own hinge or slider, or one axis of an ODE universal
+  /// joint that replaces two revolute joints with intersecting perpendicular axes.
+  enum class DofKind { kHinge, kSlider, kUniversal1, kUniversal2 };
+  std::vector<dJointID> dof_joints;            ///< per movable joint
+  std::vector<DofKind> dof_kind;
+  std::vector<double> dof_lower, dof_upper, dof_effort, dof_velocity;
+  dJointID base_fix{nullptr};
+
+  struct Sensor {
+    dJointID joint{nullptr};
+    int above_group{-1};
+    int below_group{-1};
+    int frame_link{-1};
+    std::vector<dGeomID> points;
+  };
+  std::vector<Sensor> sensors;
+  std::vector<dJointFeedback> feedback;  ///< sized once: ODE keeps pointers into it
+  std::vector<int> touching;             ///< sole points in contact, per sensor
+
+  // Environment.
+  struct EnvGeom {
+    dGeomID geom{nullptr};
+    int material{0};
+    dBodyID body{nullptr};  ///< null for fixed geometry
+    double aabb[6]{};
+  };
+  std::vector<EnvGeom> env;               ///< [0] is the floor, then objects in scenario order
+  std::vector<scenario::Material> materials;
+  std::vector<SoftConstraint> sole_soft;  ///< per material: sole point on it
+  std::vector<double> sole_mu;
+
+  SceneView view;
+  int imu_link{-1};
+  int waist_link{-1};
+  Eigen::Vector3d imu_velocity{Eigen::Vector3d::Zero()};
+  std::mt19937_64 rng;
+  unsigned long ode_rand{0};  ///< this world's state of ODE's global generator (quickstep reordering)
+
+  ~OdeWorld() {
+    if (contacts) dJointGroupDestroy(contacts);
+    if (space) dSpaceDestroy(space);  // destroys its geoms
+    if (world) dWorldDestroy(world);  // destroys bodies and joints
+  }
+
+  /// Links between the two axes of a universal joint: merged into the parent's body for the
+  /// dynamics, posed from the parent and the first axis's angle.
+  struct MidLink {
+    int parent_link{-1};
+    Eigen::Isometry3d origin{Eigen::Isometry3d::Identity()};  ///< first joint's origin in the parent
+    Eigen::Vector3d axis{Eigen::Vector3d::UnitX()};
+    dJointID joint{nullptr};
+  };
+  std::map<int, MidLink> mid_links;
+
+  Eigen::Isometry3d linkPose(int link) const {
+    const auto mid = mid_links.find(link);
+    if (mid != mid_links.end()) {
+      const double q = dJointGetUniversalAngle1(mid->second.joint);
+      return linkPose(mid->second.parent_link) * mid->second.origin *
+             Eigen::Isometry3d(Eigen::AngleAxisd(q, mid->second.axis));
+    }
+    const int g = link_group[link];
+    Eigen::Isometry3d t = bodyPose(bodies[g]);
+    t.translation() -= t.linear() * group_com[g];
+    return t * link_in_group[link];
+  }
+};
+
+/// Creates the materials' sole contact parameters, the floor slab and the scenario's objects.
+/// Throws ConfigError on an unknown material, a bad material value or a free object without mass.
+void buildEnvironment(OdeWorld& world, const scenario::Scenario& scenario, const SimConfig& config);
+
+/// Creates the robot's bodies, joints, sensor joints and sole contact points at the scenario's
+/// start pose; returns the initial posture q0 [rad]. Throws ConfigError on inconsistent frames.
+Eigen::VectorXd buildRobot(OdeWorld& world, const RobotModel& model, const SimConfig& config,
+                           const scenario::Scenario& scenario);
+
+/// Adds this step's contact joints: every sole point against the environment, free objects
+/// against everything else. Counts the touching sole points per sensor.
+void generateContacts(OdeWorld& world, const SimConfig& config);
+
+}  // namespace safe_locomotion::sim::detail
