@@ -83,6 +83,8 @@ set(CORE_INCLUDE_DIRS include ${EIGEN3_INCLUDE_DIR})
 # One file per module: the ROS-free core library, its gtests, and its benchmark.
 include(cmake/scenario.cmake)
 include(cmake/safety.cmake)
+include(cmake/terrain.cmake)
+include(cmake/planner.cmake)
 include(cmake/control.cmake)
 include(cmake/sim.cmake)
 # ROS wrappers and nodes: one file per node family, after ros.cmake makes ROS headers visible.

@@ -1,0 +1,32 @@
+# Parameters of the footstep planner (core library and the footstep_planner node's private
+# namespace). Every key is optional; the values below are the defaults.
+
+# --- cost (paper Eq. 9: g = g_parent + 1 + w_s * s) and heuristic (Eq. 10) ---
+safety_weight: 1.0          # w_s [-], >= 0; 0 plans on step count only
+heuristic: dijkstra         # dijkstra (admissible: optimal plans) | paper (Eq. 10 literally) | step (Eq. 10 without the safety sum) | none
+heuristic_weight: 1.0       # epsilon >= 1 of weighted A*; the plan costs at most epsilon x optimal (dijkstra mode)
+max_safety_cost: 10.0       # c_max: footholds whose safety cost exceeds it are never used [-]
+heuristic_resolution: 0.1   # cell of the heuristic's backward Dijkstra grid [m], in [0.02, 1]
+
+# --- footholds (sole query) ---
+support_tolerance: 0.015    # a cell supports the sole when within this of the sole plane [m]
+min_supported_fraction: 0.9 # share of the sole area that must be supported (0, 1]
+max_tilt: 0.26              # largest sole plane tilt [rad]
+max_roughness: 0.02         # largest height deviation under the sole [m]
+min_label_confidence: 0.5   # cells with less label confidence count as unknown [0, 1]
+unknown_fraction: 0.2       # a foothold is unknown when this share of its supporting cells is unknown (0, 1]
+unknown_cost: 0.0           # safety cost assumed for unknown footholds [-]; the paper's default safety cost is 0
+avoid_free_objects: false   # true: never step on free (movable) objects (scenario maps know them)
+
+# --- lattice ---
+heading_count: 36           # discrete sole headings; 36 (10 deg) makes the +-20 deg turns exact
+
+# --- goal: both feet within tolerance of the goal stance (the last foot within tolerance, the
+# closing step exactly on the other goal foot) ---
+goal_position_tolerance: 0.05  # [m]
+goal_yaw_tolerance: 0.2        # [rad]
+
+# --- limits per request (a request's 0 means these) ---
+time_limit: 1.0             # [s]
+max_expansions: 200000
+max_steps: 100

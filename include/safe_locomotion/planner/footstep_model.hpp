@@ -1,0 +1,69 @@
+// What a biped can step: sole size, kinematic step limits and the nominal successor set, loaded from
+// YAML (config/chidori_footsteps.yaml). ROS-free.
+//
+// Step offsets are given for the swing foot in the stance foot's frame, mirrored per leg: dx forward,
+// `lateral` = separation away from the stance foot (> 0 means the feet do not cross), `turn` = yaw
+// change, positive outward (a left swing foot turning left).
+#pragma once
+
+#include "safe_locomotion/planner/footstep_types.hpp"
+#include "safe_locomotion/terrain/sole_footprint.hpp"
+
+#include <string>
+#include <vector>
+
+namespace safe_locomotion::planner {
+
+struct StepLimits {
+  double max_forward{0.30};    ///< [m]
+  double max_backward{0.15};   ///< [m], >= 0
+  double min_lateral{0.16};    ///< foot centre separation across the stance foot [m]
+  double max_lateral{0.32};    ///< [m]
+  double max_turn_out{0.349};  ///< [rad]
+  double max_turn_in{0.349};   ///< [rad]
+  double max_step_up{0.10};    ///< [m]
+  double max_step_down{0.10};  ///< [m]
+  double min_sole_gap{0.0};    ///< the two soles' rectangles keep at least this distance [m]
+};
+
+/// A nominal step, in the mirrored stance frame.
+struct StepOffset {
+  double dx{0.0};       ///< forward [m]
+  double lateral{0.2};  ///< away from the stance foot [m]
+  double turn{0.0};     ///< outward yaw change [rad]
+};
+
+struct FootstepModel {
+  terrain::SoleShape sole;
+  StepLimits limits;
+  double nominal_separation{0.20};     ///< foot centre separation of a standing stance [m]
+  std::vector<StepOffset> successors;  ///< nominal successor set
+};
+
+/// Empty string when valid (positive sizes, ordered limits, successors inside the limits), else why.
+std::string validate(const FootstepModel& model);
+
+/// Reads a model file; throws std::runtime_error naming the file and the key on any problem.
+FootstepModel loadFootstepModel(const std::string& path);
+/// Same, from YAML text.
+FootstepModel parseFootstepModel(const std::string& yaml_text, const std::string& source_name = "<string>");
+
+/// Pose of `swing` in the frame of `stance`, mirrored for the swing leg: (dx, lateral, outward turn).
+StepOffset relativeStep(const FootPose2D& stance, const FootPose2D& swing, Leg swing_leg);
+
+/// True when `swing` (of `swing_leg`) is a step the model allows from `stance` in the plane (forward,
+/// backward, lateral, turn and the soles' gap). Step height is checked by the planner. When false
+/// and `why` is given, it says which limit.
+bool withinStepLimits(const FootstepModel& model, const FootPose2D& stance, const FootPose2D& swing, Leg swing_leg,
+                      std::string* why = nullptr);
+
+/// Distance between the two sole rectangles along the best separating axis [m] (< 0: they overlap).
+double soleSeparation(const terrain::SoleShape& sole, const FootPose2D& a, const FootPose2D& b);
+
+/// Feet of a stance: the left and right sole centres at +-separation/2 across `stance`'s heading.
+FootPose2D stanceFoot(const StancePose& stance, Leg leg, double separation);
+
+/// Angle wrapped to (-pi, pi] [rad].
+double wrapAngle(double angle);
+
+}  // namespace safe_locomotion::planner

@@ -1,0 +1,96 @@
+// Heuristics of the footstep A*. ROS-free.
+//
+// Default, "dijkstra" (admissible: A*, which reopens closed nodes found cheaper, returns plans
+// optimal for Eq. 9). The remaining cost n + w_s * sum s_k splits into two lower bounds:
+//  * steps n: each foot's own landings hop at most R2 (the two-step reach), consecutive landings at
+//    most R1 (the one-step reach), and the legs alternate; straight-line hop counts from the node's
+//    foot and from the foot it stepped from give n_min.
+//  * safety: a backward Dijkstra from both goal feet over a coarse grid (heuristic_resolution)
+//    gives the least w_s * sum s_k of any chain of landings with hops <= R1 that ends at a goal
+//    foot. A landing's safety cost is bounded below per map cell by SoleEvaluator::costLowerBound
+//    (the worst known cell that surely lies under and supports every sole centred there); cells of
+//    a coarse cell are grouped by that bound ("levels", each with the bounding box of its cells),
+//    and hops connect levels whose boxes come within R1, so a band of unsteppable cells wider than
+//    one step cannot be jumped even when it is thinner than a coarse cell.
+// A second Dijkstra with landing cost 1 + w_s * s bounds steps and safety together (it sees detours),
+// and one per leg does the same for each foot's own chain (hops <= R2).
+// h = max(n_min + safety(p), combined(p), chain_leg(p) + chain_other(q)). It depends on the parent foot through n_min, so it is not consistent in
+// the strict sense; docs/planner.md discusses this.
+//
+// "paper": Eq. 10 literally (not admissible; no bound): h = |p - p_g| / l_max + w_s sum_k s_k, with
+// s_k the cell costs at l_max spacing on the straight line from the foot to its goal foot.
+#pragma once
+
+#include "safe_locomotion/planner/footstep_graph.hpp"
+
+#include <algorithm>
+#include <vector>
+
+namespace safe_locomotion::planner {
+
+class DijkstraHeuristic {
+ public:
+  /// Builds the safety cost-to-go grid for `goal` on the graph's current terrain. The per-cell
+  /// bounds (which need sole queries) are kept while the graph's terrain stamp is unchanged; only
+  /// the Dijkstra from the goal runs again.
+  void build(FootstepGraph& graph, const GoalStance& goal);
+
+  /// Lower bound of w_s * (sum of the safety costs of the remaining landings) from a foot at (x, y)
+  /// [-]; infinity when no chain of landings reaches a goal foot.
+  double safetyCostToGo(double x, double y) const;
+  /// Lower bound of the number of remaining steps of a node: `leg`'s foot at `foot`, placed from the
+  /// other foot at `other`.
+  double stepsToGo(Leg leg, const FootPose2D& foot, const FootPose2D& other) const;
+
+  /// Lower bound of the whole remaining cost (landings counted 1 + w_s * s) from a foot at (x, y)
+  /// along chains of hops <= R1 [-]: weaker on steps than stepsToGo, but it sees detours.
+  double combinedCostToGo(double x, double y) const;
+
+  /// Lower bound of the cost of the remaining landings of `leg`'s own foot, standing at (x, y), along
+  /// hops <= R2 to its goal foot (landings counted 1 + w_s * s) [-].
+  double chainCostToGo(Leg leg, double x, double y) const;
+
+  /// h of a node: the largest of stepsToGo + safetyCostToGo, combinedCostToGo, and the two feet's
+  /// chain costs added [-].
+  double value(Leg leg, const FootPose2D& foot, const FootPose2D& other) const {
+    const double chains = chainCostToGo(leg, foot.x, foot.y) + chainCostToGo(otherLeg(leg), other.x, other.y);
+    return std::max({stepsToGo(leg, foot, other) + safetyCostToGo(foot.x, foot.y), combinedCostToGo(foot.x, foot.y),
+                     chains});
+  }
+
+ private:
+  void buildLevels(FootstepGraph& graph);
+  void solve(double reach_radius, const Eigen::Vector2d* goals, int goal_count, float step,
+             std::vector<float>* cost_to_go) const;
+  double lookup(const std::vector<float>& grid, double x, double y) const;
+
+  static constexpr int kLevels = 4;  ///< cost levels per coarse cell
+  std::uint64_t levels_stamp_{0};
+  const FootstepGraph* levels_graph_{nullptr};
+  int m_{5};                         ///< fine cells per coarse cell edge
+  double fine_resolution_{0.02};
+  int fine_x_{0};
+  int fine_y_{0};
+  int size_x_{0};
+  int size_y_{0};
+  Eigen::Vector2d origin_{0.0, 0.0};
+  double tolerance_{0.05};
+  double one_step_reach_{1.0};
+  double two_step_reach_{1.0};
+  Eigen::Vector2d goal_[2];
+  std::vector<std::uint8_t> fine_level_;  ///< level of each map cell; 255: no landing possible
+  std::vector<float> level_cost_;         ///< per (coarse cell, level): w_s * least safety bound
+  std::vector<std::uint8_t> level_count_; ///< levels used per coarse cell
+  std::vector<float> level_box_;          ///< per (coarse cell, level): min x, min y, max x, max y of cell centres [m]
+  std::vector<float> safety_to_go_;       ///< per (coarse cell, level): H with landing cost w_s * s
+  std::vector<float> combined_to_go_;     ///< per (coarse cell, level): H with landing cost 1 + w_s * s
+  std::vector<float> chain_to_go_[2];     ///< per leg, per (coarse cell, level): H of the foot's own chain
+};
+
+/// Eq. 10: h(N, N_g) = |p - p_g| / l_max + w_s * sum_k^{steps} s_k, with the steps k at l_max spacing
+/// on the straight line from `foot` to `goal_foot` and s_k the safety cost of the cell there
+/// (unobserved or above c_max count as c_max).
+double paperHeuristic(const FootstepGraph& graph, const FootPose2D& foot, const FootPose2D& goal_foot,
+                      bool with_safety_sum);
+
+}  // namespace safe_locomotion::planner

@@ -1,0 +1,403 @@
+#include "safe_locomotion/planner/footstep_planner.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <limits>
+#include <sstream>
+#include <stdexcept>
+
+namespace safe_locomotion::planner {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+double seconds(Clock::duration d) { return std::chrono::duration<double>(d).count(); }
+constexpr double kInf = std::numeric_limits<double>::infinity();
+constexpr std::uint64_t kGoalKey = ~0ull;
+
+bool finite(const FootPose2D& p) { return std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.yaw); }
+
+double midDistance(const FootPose2D& a, const FootPose2D& b, const StancePose& goal) {
+  return std::hypot(0.5 * (a.x + b.x) - goal.x, 0.5 * (a.y + b.y) - goal.y);
+}
+
+/// Orientation of a sole with heading `yaw` lying on a plane of unit normal (nx, ny, nz >= 0).
+Eigen::Quaterniond soleOrientation(double yaw, double nx, double ny) {
+  const Eigen::Vector3d n(nx, ny, std::sqrt(std::max(0.0, 1.0 - nx * nx - ny * ny)));
+  const Eigen::Vector3d heading(std::cos(yaw), std::sin(yaw), 0.0);
+  const Eigen::Vector3d x = (heading - heading.dot(n) * n).normalized();
+  Eigen::Matrix3d r;
+  r.col(0) = x;
+  r.col(1) = n.cross(x);
+  r.col(2) = n;
+  return Eigen::Quaterniond(r).normalized();
+}
+
+}  // namespace
+
+const char* statusName(PlanStatus status) {
+  switch (status) {
+    case PlanStatus::kOk: return "OK";
+    case PlanStatus::kInvalidArgument: return "INVALID_ARGUMENT";
+    case PlanStatus::kPreempted: return "PREEMPTED";
+    case PlanStatus::kInternalError: return "INTERNAL_ERROR";
+    case PlanStatus::kTimeout: return "TIMEOUT";
+    case PlanStatus::kEmptyMap: return "EMPTY_MAP";
+    case PlanStatus::kStartOffMap: return "START_OFF_MAP";
+    case PlanStatus::kStartUnsupported: return "START_UNSUPPORTED";
+    case PlanStatus::kGoalOffMap: return "GOAL_OFF_MAP";
+    case PlanStatus::kGoalInObstacle: return "GOAL_IN_OBSTACLE";
+    case PlanStatus::kNoPath: return "NO_PATH";
+    case PlanStatus::kPartialPlan: return "PARTIAL_PLAN";
+  }
+  return "?";
+}
+
+FootstepPlanner::FootstepPlanner(const FootstepModel& model, const PlannerParameters& parameters)
+    : model_(model), parameters_(parameters), graph_(std::make_unique<FootstepGraph>(model, parameters)) {}
+
+bool FootstepPlanner::setParameters(const PlannerParameters& parameters, std::string* error) {
+  const std::string why = validate(parameters);
+  if (!why.empty()) {
+    if (error != nullptr) *error = why;
+    return false;
+  }
+  parameters_ = parameters;
+  graph_ = std::make_unique<FootstepGraph>(model_, parameters_);
+  return true;
+}
+
+double FootstepPlanner::heuristic(const Node& node, const FootPose2D& pose, const FootPose2D& other,
+                                  const GoalStance& goal) const {
+  if (node.root) return 0.0;
+  switch (parameters_.heuristic) {
+    case HeuristicMode::kDijkstra:
+      return dijkstra_.value(node.state.leg, pose, other);
+    case HeuristicMode::kPaper:
+      return paperHeuristic(*graph_, pose, goal.foot[static_cast<std::size_t>(node.state.leg)], true);
+    case HeuristicMode::kStep:
+      return paperHeuristic(*graph_, pose, goal.foot[static_cast<std::size_t>(node.state.leg)], false);
+    case HeuristicMode::kNone:
+      return 0.0;
+  }
+  return 0.0;
+}
+
+PlanResult FootstepPlanner::check(const terrain::TerrainMap& map, const PlanRequest& request, const GoalStance& goal) {
+  PlanResult result;
+  result.status = PlanStatus::kOk;
+  const auto fail = [&](PlanStatus status, const std::string& message) {
+    result.status = status;
+    result.message = message;
+    return result;
+  };
+  FootstepGraph& graph = *graph_;
+  for (Leg leg : {Leg::kLeft, Leg::kRight}) {
+    const FootPose2D& foot = leg == Leg::kLeft ? request.start_left : request.start_right;
+    LatticeState state;
+    if (!graph.snap(foot, leg, &state)) {
+      return fail(PlanStatus::kStartOffMap, std::string("the ") + legName(leg) + " start foot lies outside the map");
+    }
+  }
+  for (Leg leg : {Leg::kLeft, Leg::kRight}) {
+    const FootPose2D& foot = leg == Leg::kLeft ? request.start_left : request.start_right;
+    const Foothold f = graph.footholdAt(foot);
+    if (f.verdict == FootholdVerdict::kUnobserved || f.verdict == FootholdVerdict::kOffMap ||
+        f.supported_fraction < parameters_.min_supported_fraction) {
+      std::ostringstream text;
+      text << "the " << legName(leg) << " start foot is not supported by the terrain ("
+           << (f.verdict == FootholdVerdict::kUnobserved ? "unobserved" : "supported fraction ")
+           << (f.verdict == FootholdVerdict::kUnobserved ? "" : std::to_string(f.supported_fraction)) << ")";
+      return fail(PlanStatus::kStartUnsupported, text.str());
+    }
+  }
+  for (Leg leg : {Leg::kLeft, Leg::kRight}) {
+    if (!goal.on_map[static_cast<std::size_t>(leg)]) {
+      return fail(PlanStatus::kGoalOffMap, std::string("the ") + legName(leg) + " goal foot lies outside the map");
+    }
+  }
+  // Each goal foot needs a usable foothold within tolerance, and one of them exactly (closing step).
+  bool exact[2] = {false, false};
+  bool near[2] = {false, false};
+  std::string why[2];
+  const int radius = static_cast<int>(std::ceil(parameters_.goal_position_tolerance / map.resolution()));
+  const int turns = static_cast<int>(std::floor(parameters_.goal_yaw_tolerance / (2.0 * M_PI / parameters_.heading_count)));
+  for (Leg leg : {Leg::kLeft, Leg::kRight}) {
+    const auto i = static_cast<std::size_t>(leg);
+    const LatticeState& s = goal.snapped[i];
+    const Foothold& f = graph.foothold(s.ix, s.iy, s.heading);
+    exact[i] = near[i] = f.valid();
+    why[i] = verdictName(f.verdict);
+    for (int dy = -radius; dy <= radius && !near[i]; ++dy) {
+      for (int dx = -radius; dx <= radius && !near[i]; ++dx) {
+        for (int dh = -turns; dh <= turns && !near[i]; ++dh) {
+          LatticeState t{s.ix + dx, s.iy + dy, (s.heading + dh + parameters_.heading_count) % parameters_.heading_count, leg};
+          if (!map.contains(t.ix, t.iy) || !graph.nearGoal(goal, graph.pose(t), leg)) continue;
+          near[i] = graph.foothold(t.ix, t.iy, t.heading).valid();
+        }
+      }
+    }
+  }
+  for (Leg leg : {Leg::kLeft, Leg::kRight}) {
+    if (!near[static_cast<std::size_t>(leg)]) {
+      return fail(PlanStatus::kGoalInObstacle, std::string("no usable ") + legName(leg) +
+                                                   " foothold at the goal (" + why[static_cast<std::size_t>(leg)] + ")");
+    }
+  }
+  if (!exact[0] && !exact[1]) {
+    return fail(PlanStatus::kGoalInObstacle, "neither goal foot can be stepped on exactly (left: " + why[0] +
+                                                 ", right: " + why[1] + ")");
+  }
+  return result;
+}
+
+PlanResult FootstepPlanner::plan(const terrain::TerrainMap& map, const terrain::SafetyCostTable& costs,
+                                 const PlanRequest& request, const ProgressCallback& progress) {
+  const Clock::time_point start_time = Clock::now();
+  PlanResult result;
+  result.statistics.heuristic = heuristicName(parameters_.heuristic);
+  const auto finish = [&](PlanResult* r) {
+    PlanStatistics& s = r->statistics;
+    s.time_total = seconds(Clock::now() - start_time);
+    if (graph_->map() == &map) {
+      s.time_terrain = graph_->terrainTime();
+      s.time_safety = graph_->safetyTime();
+      s.sole_queries = graph_->evaluations();
+    }
+    s.time_search = std::max(0.0, s.time_total - s.time_terrain - s.time_safety - s.time_heuristic);
+    return *r;
+  };
+
+  if (!finite(request.start_left) || !finite(request.start_right) || !finite(request.goal) ||
+      !std::isfinite(request.time_limit) || request.time_limit < 0.0) {
+    result.status = PlanStatus::kInvalidArgument;
+    result.message = "start feet, goal and time limit must be finite (and the time limit >= 0)";
+    return finish(&result);
+  }
+  if (map.cellCount() == 0 || map.isEmpty()) {
+    result.status = PlanStatus::kEmptyMap;
+    result.message = "the terrain map holds no observed cell yet";
+    return finish(&result);
+  }
+  graph_->setTerrain(&map, costs);
+  FootstepGraph& graph = *graph_;
+  const GoalStance goal = graph.goalStance(request.goal);
+  {
+    PlanResult checked = check(map, request, goal);
+    if (checked.status != PlanStatus::kOk) {
+      checked.statistics = result.statistics;
+      return finish(&checked);
+    }
+  }
+  const double time_limit = request.time_limit > 0.0 ? request.time_limit : parameters_.time_limit;
+  const std::uint32_t max_expansions = request.max_expansions > 0 ? request.max_expansions : parameters_.max_expansions;
+  const std::uint32_t max_steps = std::min<std::uint32_t>(65535u, request.max_steps > 0 ? request.max_steps : parameters_.max_steps);
+  PlanStatistics& stats = result.statistics;
+  stats.suboptimality_bound = (parameters_.heuristic == HeuristicMode::kDijkstra || parameters_.heuristic == HeuristicMode::kNone)
+                                  ? (parameters_.heuristic == HeuristicMode::kNone ? 1.0 : parameters_.heuristic_weight)
+                                  : kInf;
+
+  // Already standing at the goal.
+  if (graph.nearGoal(goal, request.start_left, Leg::kLeft) && graph.nearGoal(goal, request.start_right, Leg::kRight)) {
+    result.status = PlanStatus::kOk;
+    result.reaches_goal = true;
+    result.message = "the feet already stand at the goal";
+    result.best_distance_to_goal = midDistance(request.start_left, request.start_right, request.goal);
+    return finish(&result);
+  }
+  if (parameters_.heuristic == HeuristicMode::kDijkstra) {
+    const Clock::time_point t = Clock::now();
+    dijkstra_.build(graph, goal);
+    stats.time_heuristic = seconds(Clock::now() - t);
+  }
+
+  nodes_.clear();
+  open_.clear();
+  node_index_.clear();
+  const auto heap_less = [](const OpenEntry& a, const OpenEntry& b) { return a.f > b.f || (a.f == b.f && a.g < b.g); };
+  const double epsilon = parameters_.heuristic_weight;
+  start_feet_[0] = request.start_left;
+  start_feet_[1] = request.start_right;
+  const FootPose2D* start_feet = start_feet_;
+  for (Leg leg : {Leg::kLeft, Leg::kRight}) {
+    Node root;
+    graph.snap(start_feet[static_cast<std::size_t>(leg)], leg, &root.state);
+    root.z = graph.footholdAt(start_feet[static_cast<std::size_t>(leg)]).z;
+    root.root = true;
+    root.parent = static_cast<std::uint32_t>(nodes_.size());
+    bool inserted;
+    node_index_.findOrInsert(root.state.key(), static_cast<std::uint32_t>(nodes_.size()), &inserted);
+    nodes_.push_back(root);
+    open_.push_back({0.0, 0.0f, root.parent});
+    std::push_heap(open_.begin(), open_.end(), heap_less);
+  }
+
+  std::uint32_t goal_node = 0;
+  bool found = false, timed_out = false, expansion_limit = false, depth_limited = false, cancelled = false;
+  std::uint32_t best = 0;
+  double best_distance = kInf;
+  while (!open_.empty()) {
+    std::pop_heap(open_.begin(), open_.end(), heap_less);
+    const OpenEntry entry = open_.back();
+    open_.pop_back();
+    Node& top = nodes_[entry.node];
+    if (top.closed || entry.g > static_cast<float>(top.g)) continue;  // stale entry
+    if (top.goal) {
+      found = true;
+      goal_node = entry.node;
+      break;
+    }
+    top.closed = true;
+    const Node n = top;  // nodes_ may grow below
+    const std::uint32_t index = entry.node;
+    ++stats.expansions;
+    const FootPose2D pose = poseOf(n);
+    const FootPose2D other = n.root ? start_feet[static_cast<std::size_t>(otherLeg(n.state.leg))] : poseOf(nodes_[n.parent]);
+    if (!n.root) {
+      const double d = midDistance(pose, other, request.goal);
+      if (d < best_distance || (d == best_distance && n.g < nodes_[best].g)) {
+        best_distance = d;
+        best = index;
+      }
+    }
+    if (stats.expansions >= max_expansions) {
+      expansion_limit = true;
+      break;
+    }
+    if ((stats.expansions & 63u) == 0) {
+      const double elapsed = seconds(Clock::now() - start_time);
+      if (elapsed > time_limit) {
+        timed_out = true;
+        break;
+      }
+      if (progress && (stats.expansions & 255u) == 0 &&
+          !progress(SearchProgress{stats.expansions, elapsed, std::isinf(best_distance) ? 0.0 : best_distance})) {
+        cancelled = true;
+        break;
+      }
+    }
+    if (n.depth >= max_steps) {
+      depth_limited = true;
+      continue;
+    }
+    const auto relax = [&](const LatticeState& state, std::uint64_t key, float z, double cost, bool is_goal) {
+      ++stats.generated;
+      const double g = n.g + cost;
+      bool inserted;
+      const std::uint32_t slot = *node_index_.findOrInsert(key, static_cast<std::uint32_t>(nodes_.size()), &inserted);
+      if (inserted) {
+        Node m;
+        m.state = state;
+        m.z = z;
+        m.goal = is_goal;
+        nodes_.push_back(m);
+      } else if (g >= nodes_[slot].g - 1e-9) {
+        return;
+      } else if (nodes_[slot].closed) {
+        nodes_[slot].closed = false;
+        ++stats.reopened;
+      }
+      Node& m = nodes_[slot];
+      m.g = g;
+      m.parent = index;
+      m.depth = static_cast<std::uint16_t>(n.depth + 1);
+      m.h = is_goal ? 0.0f : static_cast<float>(heuristic(m, graph.pose(state), pose, goal));
+      if (std::isinf(m.h)) return;
+      open_.push_back({g + epsilon * m.h, static_cast<float>(g), slot});
+      std::push_heap(open_.begin(), open_.end(), heap_less);
+    };
+    LatticeState closing;
+    double closing_cost;
+    if (graph.closingStep(goal, pose, n.state.leg, n.z, &closing, &closing_cost)) {
+      // One goal node per closing leg, so that its state is always the leg it closes with.
+      relax(closing, kGoalKey - static_cast<std::uint64_t>(closing.leg),
+            graph.foothold(closing.ix, closing.iy, closing.heading).z, closing_cost, true);
+    }
+    const auto visit = [&](const LatticeState& state, const Foothold& f, double cost) {
+      relax(state, state.key(), f.z, cost, false);
+    };
+    if (n.root) {
+      graph.forEachStartSuccessor(pose, n.state.leg, n.z, visit);
+    } else {
+      graph.forEachSuccessor(n.state, n.z, visit);
+    }
+  }
+
+  if (found) {
+    buildPlan(goal_node, &result);
+    result.status = PlanStatus::kOk;
+    stats.path_cost = nodes_[goal_node].g;
+    const Node& last = nodes_[goal_node];
+    result.best_distance_to_goal = midDistance(poseOf(last), poseOf(nodes_[last.parent]), request.goal);
+    std::ostringstream text;
+    text << "plan of " << result.full_plan.size() << " steps, cost " << stats.path_cost;
+    if (result.first_unknown_index >= 0) {
+      text << "; cut before the first unknown foothold (step " << result.first_unknown_index << ", "
+           << (result.full_plan[static_cast<std::size_t>(result.first_unknown_index)].material.empty()
+                   ? std::string("unlabelled")
+                   : result.full_plan[static_cast<std::size_t>(result.first_unknown_index)].material)
+           << ")";
+    }
+    result.message = text.str();
+  } else if (cancelled) {
+    result.status = PlanStatus::kPreempted;
+    result.message = "planning was cancelled";
+  } else if (timed_out || expansion_limit || depth_limited) {
+    const char* limit = timed_out ? "time limit" : (expansion_limit ? "expansion limit" : "step limit");
+    result.partial = true;
+    if (!std::isinf(best_distance)) {
+      buildPlan(best, &result);
+      result.status = PlanStatus::kPartialPlan;
+      stats.path_cost = nodes_[best].g;
+      result.best_distance_to_goal = best_distance;
+      std::ostringstream text;
+      text << limit << " reached: partial plan of " << result.full_plan.size() << " steps ending " << best_distance
+           << " m from the goal";
+      result.message = text.str();
+    } else {
+      result.status = timed_out ? PlanStatus::kTimeout : PlanStatus::kPartialPlan;
+      result.message = std::string(limit) + " reached before any step was found";
+      result.best_distance_to_goal = midDistance(request.start_left, request.start_right, request.goal);
+    }
+  } else {
+    result.status = PlanStatus::kNoPath;
+    result.message = "no footstep path reaches the goal (search space exhausted after " +
+                     std::to_string(stats.expansions) + " expansions)";
+    result.best_distance_to_goal = std::isinf(best_distance)
+                                       ? midDistance(request.start_left, request.start_right, request.goal)
+                                       : best_distance;
+  }
+  result.reaches_goal = result.status == PlanStatus::kOk && result.first_unknown_index < 0;
+  return finish(&result);
+}
+
+void FootstepPlanner::buildPlan(std::uint32_t last, PlanResult* result) {
+  std::vector<std::uint32_t> chain;
+  for (std::uint32_t i = last; !nodes_[i].root; i = nodes_[i].parent) chain.push_back(i);
+  std::reverse(chain.begin(), chain.end());
+  const terrain::TerrainMap& map = *graph_->map();
+  result->full_plan.clear();
+  result->first_unknown_index = -1;
+  for (const std::uint32_t i : chain) {
+    const Node& n = nodes_[i];
+    const Foothold& f = graph_->foothold(n.state.ix, n.state.iy, n.state.heading);
+    PlannedFootstep step;
+    step.leg = n.state.leg;
+    step.pose = poseOf(n);
+    step.z = f.z;
+    step.orientation = soleOrientation(step.pose.yaw, f.normal_x, f.normal_y);
+    step.material = map.labelName(f.label);
+    step.safety_cost = f.safety_cost;
+    step.known = f.known;
+    step.supported_fraction = f.supported_fraction;
+    if (!step.known && result->first_unknown_index < 0) {
+      result->first_unknown_index = static_cast<int>(result->full_plan.size());
+    }
+    result->full_plan.push_back(step);
+  }
+  const std::size_t cut = result->first_unknown_index < 0 ? result->full_plan.size()
+                                                          : static_cast<std::size_t>(result->first_unknown_index);
+  result->steps.assign(result->full_plan.begin(), result->full_plan.begin() + static_cast<std::ptrdiff_t>(cut));
+}
+
+}  // namespace safe_locomotion::planner

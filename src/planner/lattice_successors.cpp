@@ -1,0 +1,66 @@
+#include "safe_locomotion/planner/lattice_successors.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <set>
+#include <stdexcept>
+#include <tuple>
+
+namespace safe_locomotion::planner {
+
+LatticeSuccessors::LatticeSuccessors(const FootstepModel& model, double resolution, int heading_count)
+    : heading_count_(heading_count), resolution_(resolution) {
+  if (!std::isfinite(resolution) || resolution <= 0.0 || heading_count < 1) {
+    throw std::invalid_argument("lattice needs a resolution > 0 [m] and at least one heading");
+  }
+  const double dtheta = 2.0 * M_PI / heading_count;
+  steps_.resize(static_cast<std::size_t>(heading_count) * 2);
+  for (int h = 0; h < heading_count; ++h) {
+    const FootPose2D stance{0.0, 0.0, h * dtheta};
+    for (Leg swing : {Leg::kLeft, Leg::kRight}) {
+      const double side = swing == Leg::kLeft ? 1.0 : -1.0;
+      std::set<std::tuple<int, int, int>> seen;
+      auto& list = steps_[static_cast<std::size_t>(h) * 2 + static_cast<std::size_t>(swing)];
+      for (const StepOffset& step : model.successors) {
+        const double c = std::cos(stance.yaw);
+        const double s = std::sin(stance.yaw);
+        const double wx = c * step.dx - s * side * step.lateral;
+        const double wy = s * step.dx + c * side * step.lateral;
+        const int dh = static_cast<int>(std::lround(side * step.turn / dtheta));
+        const double fx = wx / resolution;
+        const double fy = wy / resolution;
+        double best = std::numeric_limits<double>::infinity();
+        int best_x = 0, best_y = 0;
+        for (int cx : {static_cast<int>(std::floor(fx)), static_cast<int>(std::ceil(fx))}) {
+          for (int cy : {static_cast<int>(std::floor(fy)), static_cast<int>(std::ceil(fy))}) {
+            const FootPose2D pose{cx * resolution, cy * resolution, (h + dh) * dtheta};
+            if (!withinStepLimits(model, stance, pose, swing)) continue;
+            const double error = std::hypot(cx - fx, cy - fy);
+            if (error < best) {
+              best = error;
+              best_x = cx;
+              best_y = cy;
+            }
+          }
+        }
+        if (!std::isfinite(best) || !seen.insert({best_x, best_y, dh}).second) continue;
+        list.push_back({static_cast<std::int16_t>(best_x), static_cast<std::int16_t>(best_y), static_cast<std::int16_t>(dh)});
+        one_step_reach_ = std::max(one_step_reach_, resolution * std::hypot(best_x, best_y));
+      }
+    }
+  }
+  // Two consecutive steps: leg A from B at heading h, then leg B from A at h + dh.
+  for (int h = 0; h < heading_count; ++h) {
+    for (Leg first : {Leg::kLeft, Leg::kRight}) {
+      for (const LatticeStep& a : steps(h, first)) {
+        const int h2 = ((h + a.dheading) % heading_count + heading_count) % heading_count;
+        for (const LatticeStep& b : steps(h2, otherLeg(first))) {
+          two_step_reach_ = std::max(two_step_reach_, resolution * std::hypot(a.dx + b.dx, a.dy + b.dy));
+        }
+      }
+    }
+  }
+}
+
+}  // namespace safe_locomotion::planner

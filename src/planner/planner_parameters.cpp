@@ -1,0 +1,109 @@
+#include "safe_locomotion/planner/planner_parameters.hpp"
+
+#include <yaml-cpp/yaml.h>
+
+#include <cmath>
+#include <fstream>
+#include <sstream>
+#include <stdexcept>
+
+namespace safe_locomotion::planner {
+
+const char* heuristicName(HeuristicMode mode) {
+  switch (mode) {
+    case HeuristicMode::kDijkstra: return "dijkstra";
+    case HeuristicMode::kPaper: return "paper";
+    case HeuristicMode::kStep: return "step";
+    case HeuristicMode::kNone: return "none";
+  }
+  return "?";
+}
+
+bool parseHeuristic(const std::string& name, HeuristicMode* mode) {
+  for (HeuristicMode m : {HeuristicMode::kDijkstra, HeuristicMode::kPaper, HeuristicMode::kStep, HeuristicMode::kNone}) {
+    if (name == heuristicName(m)) {
+      *mode = m;
+      return true;
+    }
+  }
+  return false;
+}
+
+std::string validate(const PlannerParameters& p) {
+  const auto finite = [](double v) { return std::isfinite(v); };
+  if (!finite(p.safety_weight) || p.safety_weight < 0.0) return "safety_weight must be finite and >= 0";
+  if (!finite(p.heuristic_weight) || p.heuristic_weight < 1.0) return "heuristic_weight must be finite and >= 1";
+  if (!finite(p.max_safety_cost) || p.max_safety_cost < 0.0) return "max_safety_cost must be finite and >= 0";
+  if (!finite(p.heuristic_resolution) || p.heuristic_resolution < 0.02 || p.heuristic_resolution > 1.0) {
+    return "heuristic_resolution must be in [0.02, 1] [m]";
+  }
+  const std::string support = terrain::validate(p.support);
+  if (!support.empty()) return support;
+  if (!(p.min_supported_fraction > 0.0 && p.min_supported_fraction <= 1.0)) return "min_supported_fraction must be in (0, 1]";
+  if (!finite(p.max_tilt) || p.max_tilt < 0.0 || p.max_tilt >= M_PI / 2) return "max_tilt must be in [0, pi/2) [rad]";
+  if (!finite(p.max_roughness) || p.max_roughness < 0.0) return "max_roughness must be finite and >= 0 [m]";
+  if (p.heading_count < 4 || p.heading_count > 256) return "heading_count must be in [4, 256]";
+  if (!finite(p.goal_position_tolerance) || p.goal_position_tolerance <= 0.0) {
+    return "goal_position_tolerance must be finite and > 0 [m]";
+  }
+  if (!finite(p.goal_yaw_tolerance) || p.goal_yaw_tolerance <= 0.0) return "goal_yaw_tolerance must be > 0 [rad]";
+  if (!finite(p.time_limit) || p.time_limit <= 0.0) return "time_limit must be finite and > 0 [s]";
+  if (p.max_expansions == 0) return "max_expansions must be > 0";
+  if (p.max_steps == 0 || p.max_steps > 65535) return "max_steps must be in [1, 65535]";
+  return {};
+}
+
+PlannerParameters parsePlannerParameters(const std::string& yaml_text, const std::string& source_name) {
+  YAML::Node root;
+  try {
+    root = YAML::Load(yaml_text);
+  } catch (const YAML::Exception& e) {
+    throw std::runtime_error(source_name + ": YAML syntax: " + e.what());
+  }
+  if (!root.IsMap()) throw std::runtime_error(source_name + ": top level must be a map");
+  PlannerParameters p;
+  const auto read = [&](const char* key, auto* value) {
+    if (!root[key]) return;
+    try {
+      *value = root[key].as<std::decay_t<decltype(*value)>>();
+    } catch (const YAML::Exception&) {
+      throw std::runtime_error(source_name + ": key '" + key + "' has the wrong type");
+    }
+  };
+  read("safety_weight", &p.safety_weight);
+  std::string heuristic = heuristicName(p.heuristic);
+  read("heuristic", &heuristic);
+  if (!parseHeuristic(heuristic, &p.heuristic)) {
+    throw std::runtime_error(source_name + ": heuristic '" + heuristic + "' is not one of dijkstra, paper, step, none");
+  }
+  read("heuristic_weight", &p.heuristic_weight);
+  read("max_safety_cost", &p.max_safety_cost);
+  read("heuristic_resolution", &p.heuristic_resolution);
+  read("support_tolerance", &p.support.support_tolerance);
+  read("min_label_confidence", &p.support.min_label_confidence);
+  read("unknown_fraction", &p.support.unknown_fraction);
+  read("unknown_cost", &p.support.unknown_cost);
+  read("min_supported_fraction", &p.min_supported_fraction);
+  read("max_tilt", &p.max_tilt);
+  read("max_roughness", &p.max_roughness);
+  read("avoid_free_objects", &p.avoid_free_objects);
+  read("heading_count", &p.heading_count);
+  read("goal_position_tolerance", &p.goal_position_tolerance);
+  read("goal_yaw_tolerance", &p.goal_yaw_tolerance);
+  read("time_limit", &p.time_limit);
+  read("max_expansions", &p.max_expansions);
+  read("max_steps", &p.max_steps);
+  const std::string error = validate(p);
+  if (!error.empty()) throw std::runtime_error(source_name + ": " + error);
+  return p;
+}
+
+PlannerParameters loadPlannerParameters(const std::string& path) {
+  std::ifstream file(path);
+  if (!file) throw std::runtime_error(path + ": cannot open the planner parameter file");
+  std::stringstream text;
+  text << file.rdbuf();
+  return parsePlannerParameters(text.str(), path);
+}
+
+}  // namespace safe_locomotion::planner

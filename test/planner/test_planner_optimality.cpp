@@ -1,0 +1,193 @@
+// Optimality: on small maps the A* plan costs exactly what an exhaustive Dijkstra over the same
+// lattice finds; weighted A* stays within its bound.
+#include "planner_test_support.hpp"
+
+#include <gtest/gtest.h>
+
+#include <functional>
+#include <queue>
+#include <unordered_map>
+
+using namespace planner_test;
+
+namespace {
+
+/// A reduced model so that the exhaustive search stays small: 5 x 2 x 3 nominal steps.
+FootstepModel smallModel() {
+  FootstepModel m = chidori();
+  m.successors.clear();
+  for (double turn : {-20.0, 0.0, 20.0}) {
+    for (double lateral : {0.16, 0.24}) {
+      for (double dx : {-0.1, 0.0, 0.1, 0.2, 0.3}) {
+        const StepOffset s{dx, lateral, turn * M_PI / 180.0};
+        if (withinStepLimits(m, {}, {s.dx, s.lateral, s.turn}, Leg::kLeft)) m.successors.push_back(s);
+      }
+    }
+  }
+  return m;
+}
+
+/// Uniform-cost search over the planner's own graph (roots, successors, closing step), with no
+/// heuristic and no limits: the optimal Eq. 9 cost, or infinity.
+double exhaustiveDijkstra(FootstepGraph& graph, const terrain::TerrainMap& map, const terrain::SafetyCostTable& costs,
+                          const PlanRequest& request, std::size_t* settled) {
+  graph.setTerrain(&map, costs);
+  const GoalStance goal = graph.goalStance(request.goal);
+  struct Item {
+    double g;
+    LatticeState state;
+    FootPose2D pose;
+    float z;
+    bool root;
+    bool goal;
+    bool operator>(const Item& o) const { return g > o.g; }
+  };
+  std::priority_queue<Item, std::vector<Item>, std::greater<Item>> queue;
+  std::unordered_map<std::uint64_t, double> best;
+  const FootPose2D feet[2] = {request.start_left, request.start_right};
+  for (Leg leg : {Leg::kLeft, Leg::kRight}) {
+    Item root{0.0, {}, feet[static_cast<std::size_t>(leg)], 0.0f, true, false};
+    graph.snap(root.pose, leg, &root.state);
+    root.z = graph.footholdAt(root.pose).z;
+    best[root.state.key()] = 0.0;
+    queue.push(root);
+  }
+  *settled = 0;
+  while (!queue.empty()) {
+    const Item item = queue.top();
+    queue.pop();
+    if (item.goal) return item.g;
+    const std::uint64_t key = item.state.key();
+    if (item.g > best[key]) continue;
+    ++*settled;
+    LatticeState closing;
+    double cost;
+    if (graph.closingStep(goal, item.pose, item.state.leg, item.z, &closing, &cost)) {
+      queue.push({item.g + cost, closing, graph.pose(closing), 0.0f, false, true});
+    }
+    const auto visit = [&](const LatticeState& s, const Foothold& f, double c) {
+      const double g = item.g + c;
+      const auto found = best.find(s.key());
+      if (found != best.end() && found->second <= g) return;
+      best[s.key()] = g;
+      queue.push({g, s, graph.pose(s), f.z, false, false});
+    };
+    if (item.root) {
+      graph.forEachStartSuccessor(item.pose, item.state.leg, item.z, visit);
+    } else {
+      graph.forEachSuccessor(item.state, item.z, visit);
+    }
+  }
+  return std::numeric_limits<double>::infinity();
+}
+
+/// A 1.8 m x 1.4 m floor with a few seeded footholds and a narrow pit band.
+scenario::Scenario smallMap(std::uint64_t seed) {
+  scenario::Scenario s = planner_scenes::floorOnly(1.8, 1.4, 0.7, 0.0);
+  const char* materials[] = {"metal_frame", "sponge", "board", "pit"};
+  for (const char* m : materials) s.materials[m].name = m;
+  planner_scenes::Lcg random{seed};
+  s.objects.push_back(planner_scenes::box("pit", "pit", 0.75, -0.25 + 0.5 * random.next(), 0.2, 0.8, 0.002));
+  for (int i = 0; i < 5; ++i) {
+    s.objects.push_back(planner_scenes::box("f" + std::to_string(i), materials[i % 3], 0.3 + 0.9 * random.next(),
+                                            -0.5 + random.next(), 0.25 + 0.2 * random.next(), 0.2 + 0.2 * random.next(),
+                                            0.01 + 0.06 * random.next(), 0.5 * (random.next() - 0.5)));
+  }
+  s.robot_start = {0.05, 0.0, 0.0};
+  s.goal = scenario::Pose2D{1.3, -0.3 + 0.6 * random.next(), 0.6 * (random.next() - 0.5)};
+  return s;
+}
+
+terrain::SafetyCostTable smallCosts() {
+  terrain::SafetyCostTable t;
+  t.set("floor", 0.5);
+  t.set("metal_frame", 0.2);
+  t.set("sponge", 8.59);
+  t.set("board", 3.0);
+  t.set("pit", 50.0);
+  return t;
+}
+
+}  // namespace
+
+TEST(PlannerOptimality, AStarCostEqualsExhaustiveDijkstra) {
+  const FootstepModel model = smallModel();
+  const terrain::SafetyCostTable costs = smallCosts();
+  int compared = 0;
+  for (std::uint64_t seed : {1u, 2u, 3u, 4u, 5u}) {
+    const scenario::Scenario scene = smallMap(seed);
+    const terrain::TerrainMap map = terrain::rasterizeScenario(scene);
+    const PlanRequest request = requestFor(scene, model);
+    for (double w_s : {0.0, 1.0, 3.0}) {
+      PlannerParameters p;
+      p.heading_count = 18;
+      p.safety_weight = w_s;
+      p.time_limit = 30.0;
+      p.max_expansions = 5000000;
+      FootstepGraph reference_graph(model, p);
+      std::size_t settled = 0;
+      const double optimum = exhaustiveDijkstra(reference_graph, map, costs, request, &settled);
+      const std::string name = "seed " + std::to_string(seed) + " w_s " + std::to_string(w_s);
+      for (HeuristicMode mode : {HeuristicMode::kDijkstra, HeuristicMode::kNone}) {
+        p.heuristic = mode;
+        FootstepPlanner planner(model, p);
+        const PlanResult r = planner.plan(map, costs, request);
+        if (std::isinf(optimum)) {
+          // Unreachable: found by the search, or already by the goal check.
+          EXPECT_TRUE(r.status == PlanStatus::kNoPath || r.status == PlanStatus::kGoalInObstacle)
+              << name << ": " << describe(r);
+          continue;
+        }
+        ASSERT_EQ(r.status, PlanStatus::kOk) << name << " " << heuristicName(mode) << ": " << describe(r);
+        EXPECT_NEAR(r.statistics.path_cost, optimum, 1e-6) << name << " " << heuristicName(mode);
+        EXPECT_DOUBLE_EQ(r.statistics.suboptimality_bound, 1.0) << name;
+        expectValidPlan(r, request, model, p, map, costs, name);
+        if (mode == HeuristicMode::kDijkstra) {
+          EXPECT_LE(r.statistics.expansions, settled) << name << ": the heuristic must not expand more than Dijkstra";
+        }
+        ++compared;
+      }
+      // Weighted A*: within the reported bound.
+      p.heuristic = HeuristicMode::kDijkstra;
+      p.heuristic_weight = 2.0;
+      FootstepPlanner weighted(model, p);
+      const PlanResult w = weighted.plan(map, costs, request);
+      if (std::isinf(optimum)) continue;
+      ASSERT_EQ(w.status, PlanStatus::kOk) << name << " weighted";
+      EXPECT_DOUBLE_EQ(w.statistics.suboptimality_bound, 2.0);
+      EXPECT_LE(w.statistics.path_cost, 2.0 * optimum + 1e-6) << name << " weighted";
+      EXPECT_GE(w.statistics.path_cost, optimum - 1e-6) << name << " weighted";
+    }
+  }
+  EXPECT_GE(compared, 20) << "most small maps must be solvable";
+}
+
+TEST(PlannerOptimality, HeuristicNeverExceedsTheTrueCostToGoOnThePlan) {
+  // Along an optimal plan the cost still to pay after each step bounds the heuristic from above.
+  const FootstepModel model = smallModel();
+  const terrain::SafetyCostTable costs = smallCosts();
+  for (std::uint64_t seed : {1u, 3u, 5u}) {
+    const scenario::Scenario scene = smallMap(seed);
+    const terrain::TerrainMap map = terrain::rasterizeScenario(scene);
+    const PlanRequest request = requestFor(scene, model);
+    PlannerParameters p;
+    p.heading_count = 18;
+    p.safety_weight = 1.0;
+    FootstepPlanner planner(model, p);
+    const PlanResult r = planner.plan(map, costs, request);
+    if (r.status != PlanStatus::kOk) continue;
+    FootstepGraph& graph = planner.graph();
+    DijkstraHeuristic h;
+    h.build(graph, graph.goalStance(request.goal));
+    double remaining = r.statistics.path_cost;
+    FootPose2D previous[2] = {request.start_left, request.start_right};
+    for (std::size_t i = 0; i < r.full_plan.size(); ++i) {
+      const PlannedFootstep& step = r.full_plan[i];
+      remaining -= 1.0 + p.safety_weight * step.safety_cost;
+      const FootPose2D& other = previous[static_cast<std::size_t>(otherLeg(step.leg))];
+      EXPECT_LE(h.value(step.leg, step.pose, other), remaining + 1e-6) << "seed " << seed << " step " << i;
+      previous[static_cast<std::size_t>(step.leg)] = step.pose;
+    }
+    EXPECT_NEAR(remaining, 0.0, 1e-6);
+  }
+}
