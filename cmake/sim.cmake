@@ -2,6 +2,7 @@
 # F/T sensors, IMU and ray-cast RGBD cameras: ROS-free.
 pkg_check_modules(ODE REQUIRED ode)
 pkg_check_modules(URDFDOM REQUIRED urdfdom)
+find_package(Threads REQUIRED)  # camera frames render on a worker thread
 
 add_library(${PROJECT_NAME}_sim
   src/sim/contact_generation.cpp
@@ -16,7 +17,7 @@ add_library(${PROJECT_NAME}_sim
 target_include_directories(${PROJECT_NAME}_sim PUBLIC ${CORE_INCLUDE_DIRS})
 target_include_directories(${PROJECT_NAME}_sim SYSTEM PRIVATE ${ODE_INCLUDE_DIRS} ${URDFDOM_INCLUDE_DIRS})
 target_compile_definitions(${PROJECT_NAME}_sim PRIVATE dDOUBLE)
-target_link_libraries(${PROJECT_NAME}_sim PUBLIC ${PROJECT_NAME}_scenario yaml-cpp PRIVATE ${ODE_LIBRARIES} ${URDFDOM_LIBRARIES})
+target_link_libraries(${PROJECT_NAME}_sim PUBLIC ${PROJECT_NAME}_scenario yaml-cpp PRIVATE ${ODE_LIBRARIES} ${URDFDOM_LIBRARIES} Threads::Threads)
 
 if(CATKIN_ENABLE_TESTING)
   foreach(sim_test test_robot_model test_contact_model test_sim_config test_camera test_standing test_stiffness

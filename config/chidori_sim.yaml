@@ -3,7 +3,10 @@
 
 time_step: 0.001                # physics step [s] (1 kHz); contact ERP/CFM are recomputed from it
 solver: quickstep               # quickstep (iterative, O(rows x iterations)) or world (dWorldStep, direct)
-iterations: 50                  # quickstep iterations (>= 50 for accurate F/T) [-]
+iterations: 20                  # quickstep iterations [-]; the accuracy tests pass from 15 on (docs/simulation.md)
+over_relaxation: 1.3            # quickstep SOR factor w (dWorldSetQuickStepW) [-]; more makes standing F/T worse
+contact_surface_layer: 0.0      # penetration left uncorrected [m]; the soft contacts need none
+contact_reduction: true         # a sole flat on one face is carried by its grid corners only (same force and CoP)
 gravity: 9.80665                # [m/s^2]
 joint_erp: 0.2                  # error reduction of the robot's joints [-]
 joint_cfm: 1.0e-9               # constraint force mixing of the robot's joints (rigid) [-]
@@ -18,6 +21,8 @@ accel_noise: 0.01               # IMU acceleration noise, standard deviation [m/
 force_noise: 0.0                # F/T force noise, standard deviation [N]
 seed: 1                         # seed of every noise source; same scenario + seed = same run
 cameras_enabled: true           # render the RGBD cameras at their rates
+camera_latency: 0.08            # [s] frame captured at t appears at t + latency, rendered on a worker thread
+                                # meanwhile (capped one step under the period); 0: rendered inside the step
 
 # Per camera (by name, see config/chidori_robot.yaml): resolution, field of view, rate, noise.
 cameras:

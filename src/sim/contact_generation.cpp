@@ -1,48 +1,134 @@
-// Contact generation of one step: a fixed grid of sole points against the environment (per
-// material ERP/CFM from the series stiffness), and free objects against everything else.
+// Contact generation of one step: a fixed grid of sole points against the environment geoms near
+// that sole (per material ERP/CFM from the series stiffness), and free objects against everything
+// else. No allocation per step: the candidate list is reused, contacts go to the reused group.
 #include "ode_world.hpp"
 
 #include <algorithm>
 
 namespace safe_locomotion::sim::detail {
+namespace {
+
+// True when each of the `points` sole points touches exactly one geom, the same for all, with
+// the same contact normal: a flat face under the whole sole, whose pressure field is linear, so
+// that the corners alone carry the same force and moment (contact reduction).
+bool wholeSoleOnOneFace(const std::vector<OdeWorld::SoleHit>& hits, std::size_t points) {
+  if (hits.size() != points || points == 0) return false;
+  const dReal* n0 = hits[0].contact.geom.normal;
+  for (std::size_t k = 0; k < hits.size(); ++k) {
+    if (hits[k].point != static_cast<int>(k) || hits[k].env != hits[0].env) return false;
+    const dReal* n = hits[k].contact.geom.normal;
+    if (n[0] * n0[0] + n[1] * n0[1] + n[2] * n0[2] < 1.0 - 1e-9) return false;
+  }
+  return true;
+}
+
+// Moves the corner contacts of a reduced sole towards its centre (OdeWorld::corner_inset), with
+// the depth of a plane through the corners there: for the linear pressure field of a flat face,
+// the corners then carry the grid's force, moments and tilt stiffness, so the CoP is the grid's.
+void insetCorners(std::vector<OdeWorld::SoleHit>& hits, const OdeWorld::Sensor& sensor, const double inset[2]) {
+  Eigen::Vector3d centre = Eigen::Vector3d::Zero();
+  Eigen::Vector3d half_x = Eigen::Vector3d::Zero();  // centre -> +x edge
+  Eigen::Vector3d half_y = Eigen::Vector3d::Zero();
+  double depth = 0.0, slope_x = 0.0, slope_y = 0.0;
+  int corners = 0;
+  for (const OdeWorld::SoleHit& hit : hits) {
+    if (!sensor.corner[hit.point]) continue;
+    const Eigen::Vector3d p = toEigen3(hit.contact.geom.pos);
+    const int sx = sensor.side_x[hit.point];
+    const int sy = sensor.side_y[hit.point];
+    centre += p;
+    half_x += sx * p;
+    half_y += sy * p;
+    depth += hit.contact.geom.depth;
+    slope_x += sx * hit.contact.geom.depth;
+    slope_y += sy * hit.contact.geom.depth;
+    ++corners;
+  }
+  centre /= corners;
+  half_x /= corners;
+  half_y /= corners;
+  depth /= corners;
+  slope_x /= corners;
+  slope_y /= corners;
+  for (OdeWorld::SoleHit& hit : hits) {
+    if (!sensor.corner[hit.point]) continue;
+    const double fx = inset[0] * sensor.side_x[hit.point];
+    const double fy = inset[1] * sensor.side_y[hit.point];
+    const Eigen::Vector3d p = centre + fx * half_x + fy * half_y;
+    for (int k = 0; k < 3; ++k) hit.contact.geom.pos[k] = p[k];
+    hit.contact.geom.depth = depth + fx * slope_x + fy * slope_y;
+  }
+}
+
+}  // namespace
 
 void generateContacts(OdeWorld& world, const SimConfig& config) {
   const double h = config.time_step;
   // Contacts: each sole point against the environment, then free objects against the rest.
   const int max_contacts = 8;
   dContact contact[max_contacts];
-  for (OdeWorld::EnvGeom& e : world.env) {
-    if (e.body) dGeomGetAABB(e.geom, e.aabb);
-  }
+  for (const int i : world.free_env) dGeomGetAABB(world.env[i].geom, world.env[i].aabb);
   const double r = config.robot.sole.point_radius;
+  const auto overlaps = [](const double* p, const double* q) {
+    return !(p[1] < q[0] || q[1] < p[0] || p[3] < q[2] || q[3] < p[2] || p[5] < q[4] || q[5] < p[4]);
+  };
   for (std::size_t s = 0; s < world.sensors.size(); ++s) {
-    int touching = 0;
+    // Candidates: environment geoms whose box overlaps the sole's (its points' boxes together),
+    // kept in environment order so that the contacts come in the same order as a full scan.
+    double sole[6] = {dInfinity, -dInfinity, dInfinity, -dInfinity, dInfinity, -dInfinity};
     for (dGeomID point : world.sensors[s].points) {
       const dReal* p = dGeomGetPosition(point);
+      for (int k = 0; k < 3; ++k) {
+        sole[2 * k] = std::min(sole[2 * k], p[k] - r);
+        sole[2 * k + 1] = std::max(sole[2 * k + 1], p[k] + r);
+      }
+    }
+    world.sole_candidates.clear();
+    for (std::size_t i = 0; i < world.env.size(); ++i) {
+      if (overlaps(sole, world.env[i].aabb)) world.sole_candidates.push_back(static_cast<int>(i));
+    }
+    // Every point against the candidates, kept aside until it is known whether they reduce.
+    world.sole_hits.clear();
+    const std::vector<dGeomID>& points = world.sensors[s].points;
+    int touching = 0;
+    for (std::size_t k = 0; k < points.size(); ++k) {
+      const dReal* p = dGeomGetPosition(points[k]);
+      const double box[6] = {p[0] - r, p[0] + r, p[1] - r, p[1] + r, p[2] - r, p[2] + r};
       bool touched = false;
-      for (const OdeWorld::EnvGeom& e : world.env) {
-        if (p[0] + r < e.aabb[0] || p[0] - r > e.aabb[1] || p[1] + r < e.aabb[2] || p[1] - r > e.aabb[3] ||
-            p[2] + r < e.aabb[4] || p[2] - r > e.aabb[5]) {
-          continue;
-        }
-        if (dCollide(point, e.geom, 1, &contact[0].geom, sizeof(dContact)) == 0) continue;
-        const SoftConstraint& soft = world.sole_soft[e.material];
-        contact[0].surface.mode = dContactApprox1 | dContactSoftERP | dContactSoftCFM;
-        contact[0].surface.mu = world.sole_mu[e.material];
-        contact[0].surface.soft_erp = soft.erp;
-        contact[0].surface.soft_cfm = soft.cfm;
-        dJointID c = dJointCreateContact(world.world, world.contacts, &contact[0]);
-        dJointAttach(c, dGeomGetBody(contact[0].geom.g1), dGeomGetBody(contact[0].geom.g2));
+      for (const int i : world.sole_candidates) {
+        if (!overlaps(box, world.env[i].aabb)) continue;
+        OdeWorld::SoleHit hit{};
+        if (dCollide(points[k], world.env[i].geom, 1, &hit.contact.geom, sizeof(dContact)) == 0) continue;
+        hit.env = i;
+        hit.point = static_cast<int>(k);
+        world.sole_hits.push_back(hit);
         touched = true;
       }
       touching += touched ? 1 : 0;
     }
+    const bool reduce = config.contact_reduction && wholeSoleOnOneFace(world.sole_hits, points.size()) &&
+                        world.corner_points < static_cast<int>(points.size());
+    if (reduce) insetCorners(world.sole_hits, world.sensors[s], world.corner_inset);
+    for (OdeWorld::SoleHit& hit : world.sole_hits) {
+      if (reduce && !world.sensors[s].corner[hit.point]) continue;
+      const int material = world.env[hit.env].material;
+      const SoftConstraint& soft = reduce ? world.sole_soft_corners[material] : world.sole_soft[material];
+      hit.contact.surface.mode = dContactApprox1 | dContactSoftERP | dContactSoftCFM;
+      hit.contact.surface.mu = world.sole_mu[material];
+      hit.contact.surface.soft_erp = soft.erp;
+      hit.contact.surface.soft_cfm = soft.cfm;
+      dJointID c = dJointCreateContact(world.world, world.contacts, &hit.contact);
+      dJointAttach(c, dGeomGetBody(hit.contact.geom.g1), dGeomGetBody(hit.contact.geom.g2));
+    }
     world.touching[s] = touching;
   }
-  for (std::size_t a = 0; a < world.env.size(); ++a) {
+  // Free objects against everything else (the list of free objects is precomputed: most scenes
+  // are all fixed, and a scan of all pairs cost more than the rest of the contact generation).
+  for (const int free_index : world.free_env) {
+    const auto a = static_cast<std::size_t>(free_index);
     for (std::size_t b = 0; b < world.env.size(); ++b) {
-      // Each unordered pair once, only where something moves.
-      if (b == a || !world.env[a].body || (world.env[b].body && b < a)) continue;
+      // Each unordered pair once.
+      if (b == a || (world.env[b].body && b < a)) continue;
       const double* p = world.env[a].aabb;
       const double* q = world.env[b].aabb;
       if (p[1] < q[0] || q[1] < p[0] || p[3] < q[2] || q[3] < p[2] || p[5] < q[4] || q[5] < p[4]) continue;

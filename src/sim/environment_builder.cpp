@@ -1,6 +1,8 @@
 // Floor, objects and per-material contact parameters of the ODE world.
 #include "ode_world.hpp"
 
+#include <cmath>
+
 #include <algorithm>
 #include <map>
 #include <string>
@@ -24,6 +26,17 @@ void buildEnvironment(OdeWorld& world, const scenario::Scenario& scenario, const
     return it->second;
   };
   const int sole_points = rc.sole.grid_x * rc.sole.grid_y;
+  world.corner_points = (rc.sole.grid_x > 1 ? 2 : 1) * (rc.sole.grid_y > 1 ? 2 : 1);
+  // RMS of the grid coordinates in [-1, 1] along each axis (3 points: sqrt(2/3)).
+  const int grid[2] = {rc.sole.grid_x, rc.sole.grid_y};
+  for (int axis = 0; axis < 2; ++axis) {
+    double sum = 0.0;
+    for (int i = 0; i < grid[axis]; ++i) {
+      const double f = grid[axis] == 1 ? 0.0 : -1.0 + 2.0 * i / (grid[axis] - 1);
+      sum += f * f;
+    }
+    world.corner_inset[axis] = grid[axis] == 1 ? 1.0 : std::sqrt(sum / grid[axis]);
+  }
   for (const scenario::Material& m : world.materials) {
     if (!(m.stiffness > 0.0) || !(m.damping >= 0.0) || !(m.friction >= 0.0)) {
       throw ConfigError("material '" + m.name + "': need stiffness > 0, damping >= 0, friction >= 0");
@@ -31,6 +44,9 @@ void buildEnvironment(OdeWorld& world, const scenario::Scenario& scenario, const
     const PointContact pc =
         solePointContact(m.stiffness, m.damping, rc.sole.rubber_stiffness, rc.sole.rubber_damping, sole_points);
     world.sole_soft.push_back(softConstraint(pc.stiffness, pc.damping, h));
+    const PointContact corner = solePointContact(m.stiffness, m.damping, rc.sole.rubber_stiffness,
+                                                 rc.sole.rubber_damping, world.corner_points);
+    world.sole_soft_corners.push_back(softConstraint(corner.stiffness, corner.damping, h));
     world.sole_mu.push_back(m.friction);
   }
 
@@ -78,6 +94,11 @@ void buildEnvironment(OdeWorld& world, const scenario::Scenario& scenario, const
     world.env.push_back(e);
   }
   for (OdeWorld::EnvGeom& e : world.env) dGeomGetAABB(e.geom, e.aabb);
+  world.free_env.clear();
+  for (std::size_t i = 0; i < world.env.size(); ++i) {
+    if (world.env[i].body) world.free_env.push_back(static_cast<int>(i));
+  }
+  world.sole_candidates.reserve(world.env.size());
 }
 
 }  // namespace safe_locomotion::sim::detail

@@ -89,6 +89,9 @@ struct OdeWorld {
     int below_group{-1};
     int frame_link{-1};
     std::vector<dGeomID> points;
+    std::vector<bool> corner;  ///< per point: a corner of the grid (carries the sole when reduced)
+    std::vector<int> side_x;   ///< per point: -1, 0 or +1, its side of the sole along x
+    std::vector<int> side_y;   ///< per point: along y
   };
   std::vector<Sensor> sensors;
   std::vector<dJointFeedback> feedback;  ///< sized once: ODE keeps pointers into it
@@ -102,8 +105,22 @@ struct OdeWorld {
     double aabb[6]{};
   };
   std::vector<EnvGeom> env;               ///< [0] is the floor, then objects in scenario order
+  std::vector<int> free_env;              ///< indices into env of the free objects (with a body)
+  std::vector<int> sole_candidates;       ///< scratch: env geoms near the sole being collided
   std::vector<scenario::Material> materials;
   std::vector<SoftConstraint> sole_soft;  ///< per material: sole point on it
+  std::vector<SoftConstraint> sole_soft_corners;  ///< per material: a corner carrying a quarter of the sole
+  int corner_points{4};                   ///< corners of the sole grid (1, 2 or 4)
+  /// Where a reduced corner contact acts, as a fraction of the corner's offset from the sole
+  /// centre along x and y: the grid's RMS offset, so that the corners' tilt stiffness is the grid's.
+  double corner_inset[2]{1.0, 1.0};
+  /// Scratch of one sole's contacts before reduction: the contact, its env geom, its point.
+  struct SoleHit {
+    dContact contact;
+    int env;
+    int point;
+  };
+  std::vector<SoleHit> sole_hits;
   std::vector<double> sole_mu;
 
   SceneView view;

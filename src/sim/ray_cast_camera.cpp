@@ -42,16 +42,21 @@ Texture textureOf(const std::string& name) {
   return Texture::kPlain;
 }
 
-// Texture pattern in [-1, 1] at a local surface point with local normal n; 2-D on the plane
-// across the normal's dominant axis so that faces never straddle a 3-D cell boundary.
-double pattern(Texture texture, double scale, const Eigen::Vector3d& p, const Eigen::Vector3f& n) {
-  if (texture == Texture::kPlain) return 0.0;
+// Dominant axis of a local normal: textures are 2-D on the plane across it, so that faces never
+// straddle a 3-D cell boundary.
+inline int dominantAxis(const Eigen::Vector3f& n) {
   int axis = 0;
   if (std::abs(n.y()) > std::abs(n[axis])) axis = 1;
   if (std::abs(n.z()) > std::abs(n[axis])) axis = 2;
-  const double u = p[(axis + 1) % 3] / scale;
-  const double v = p[(axis + 2) % 3] / scale;
+  return axis;
+}
+
+// Texture pattern in [-1, 1] at texture coordinates (u, v) = the local point's two coordinates
+// across `axis` over texture_scale (the floor's are x and y, worked out without the generic path).
+inline double pattern(Texture texture, double u, double v, int axis) {
   switch (texture) {
+    case Texture::kPlain:
+      return 0.0;
     case Texture::kChecker:
       return ((cell(u) + cell(v)) & 1) ? 1.0 : -1.0;
     case Texture::kStripes:
@@ -323,14 +328,15 @@ void RayCastCamera::render(const SceneView& scene, const Eigen::Isometry3d& worl
   // Shading: Lambert with a fixed overhead light, texture in the surface's own frame, bounded noise.
   struct Look {
     Texture texture;
-    double scale, contrast;
+    double inv_scale, contrast;  ///< 1 / texture_scale [1/m]
     Eigen::Vector3d color;
     std::uint8_t label;
   };
   std::vector<Look> looks;
   for (const scenario::Material& m : scene.materials) {
-    looks.push_back({textureOf(m.appearance.texture), m.appearance.texture_scale, m.appearance.texture_contrast,
-                     m.appearance.color, m.label_id});
+    const double inv_scale = m.appearance.texture_scale > 0.0 ? 1.0 / m.appearance.texture_scale : 0.0;
+    looks.push_back({textureOf(m.appearance.texture), inv_scale, m.appearance.texture_contrast, m.appearance.color,
+                     m.label_id});
   }
   std::vector<Eigen::Isometry3d> local_from_world;
   std::vector<Eigen::Matrix3f> local_rotation;
@@ -372,10 +378,15 @@ void RayCastCamera::render(const SceneView& scene, const Eigen::Isometry3d& worl
         if (k >= 0) {
           const Eigen::Vector3f& nw = hit_normal_[i];
           shade = 0.35 + 0.65 * std::max(0.0f, nw.dot(light));
-          const Eigen::Vector3f nl = local_rotation[k] * nw;
-          texture += look.contrast * pattern(look.texture, look.scale, local_from_world[k] * world_point, nl);
+          if (look.texture != Texture::kPlain) {
+            const int axis = dominantAxis(local_rotation[k] * nw);
+            const Eigen::Vector3d p = local_from_world[k] * world_point;
+            texture += look.contrast * pattern(look.texture, p[(axis + 1) % 3] * look.inv_scale,
+                                               p[(axis + 2) % 3] * look.inv_scale, axis);
+          }
         } else {
-          texture += look.contrast * pattern(look.texture, look.scale, world_point, Eigen::Vector3f::UnitZ());
+          texture += look.contrast *
+                     pattern(look.texture, world_point.x() * look.inv_scale, world_point.y() * look.inv_scale, 2);
         }
       }
       const double gain = shade * texture;

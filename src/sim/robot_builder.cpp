@@ -285,6 +285,10 @@ Eigen::VectorXd buildRobot(OdeWorld& world, const RobotModel& model, const SimCo
         dGeomSetBody(sphere, world.bodies[g]);
         dGeomSetOffsetPosition(sphere, in_body.x(), in_body.y(), in_body.z());
         world.sensors[s].points.push_back(sphere);
+        world.sensors[s].corner.push_back((ix == 0 || ix == rc.sole.grid_x - 1) &&
+                                          (iy == 0 || iy == rc.sole.grid_y - 1));
+        world.sensors[s].side_x.push_back(fx > 0.0 ? 1 : (fx < 0.0 ? -1 : 0));
+        world.sensors[s].side_y.push_back(fy > 0.0 ? 1 : (fy < 0.0 ? -1 : 0));
       }
     }
   }

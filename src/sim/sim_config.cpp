@@ -136,14 +136,18 @@ void loadRobotConfig(const std::string& path, RobotConfig& config) {
 void loadSimConfig(const std::string& path, SimConfig& config) {
   const Reader r{path};
   const YAML::Node root = loadFile(path);
-  r.expectKeys(root, "", {"time_step", "solver", "iterations", "gravity", "joint_erp", "joint_cfm", "servo_gain",
+  r.expectKeys(root, "", {"time_step", "solver", "iterations", "over_relaxation",
+                          "contact_surface_layer", "contact_reduction", "gravity", "joint_erp", "joint_cfm", "servo_gain",
                           "universal_joints",
                           "start_clearance", "fall_waist_height", "fall_tilt", "gyro_noise", "accel_noise",
-                          "force_noise", "seed", "cameras_enabled", "cameras"});
+                          "force_noise", "seed", "cameras_enabled", "camera_latency", "cameras"});
   SimConfig c = config;
   r.read(root, "time_step", "", c.time_step);
   r.read(root, "solver", "", c.solver);
   r.read(root, "iterations", "", c.iterations);
+  r.read(root, "over_relaxation", "", c.over_relaxation);
+  r.read(root, "contact_surface_layer", "", c.contact_surface_layer);
+  r.read(root, "contact_reduction", "", c.contact_reduction);
   r.read(root, "gravity", "", c.gravity);
   r.read(root, "joint_erp", "", c.joint_erp);
   r.read(root, "joint_cfm", "", c.joint_cfm);
@@ -157,6 +161,7 @@ void loadSimConfig(const std::string& path, SimConfig& config) {
   r.read(root, "force_noise", "", c.force_noise);
   r.read(root, "seed", "", c.seed);
   r.read(root, "cameras_enabled", "", c.cameras_enabled);
+  r.read(root, "camera_latency", "", c.camera_latency);
   // Camera settings by name override the robot's camera list (resolution, rate, noise).
   if (const YAML::Node cameras = root["cameras"]) {
     if (!cameras.IsMap()) r.fail("cameras", "must be a map camera_name: settings");
@@ -180,6 +185,11 @@ void validate(const SimConfig& c) {
   if (!(c.time_step > 0.0 && c.time_step <= 0.01)) fail("time_step", "must be in (0, 0.01] [s]");
   if (c.solver != "quickstep" && c.solver != "world") fail("solver", "must be 'quickstep' or 'world'");
   if (c.iterations < 1 || c.iterations > 10000) fail("iterations", "must be in 1..10000");
+  if (!(c.over_relaxation > 0.0 && c.over_relaxation < 2.0)) fail("over_relaxation", "must be in (0, 2)");
+  if (!(c.contact_surface_layer >= 0.0 && c.contact_surface_layer < 0.01)) {
+    fail("contact_surface_layer", "must be in [0, 0.01) [m]");
+  }
+  if (!(c.camera_latency >= 0.0 && c.camera_latency <= 1.0)) fail("camera_latency", "must be in [0, 1] [s]");
   if (!(c.gravity >= 0.0)) fail("gravity", "must be >= 0 [m/s^2]");
   if (!(c.joint_erp > 0.0 && c.joint_erp <= 1.0)) fail("joint_erp", "must be in (0, 1]");
   if (!(c.joint_cfm >= 0.0)) fail("joint_cfm", "must be >= 0");

@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <future>
 #include <cmath>
 #include <stdexcept>
 
@@ -29,13 +30,17 @@ Simulator::Simulator(RobotModel model, SimConfig config, scenario::Scenario scen
     camera_links_.push_back(link);
     camera_steps_.push_back(std::max<std::uint64_t>(
         1, static_cast<std::uint64_t>(std::llround(1.0 / (camera.rate * config_.time_step)))));
+    // Latency in whole steps, at most one step under the period: a camera's frame is shown before
+    // its next capture, so each camera has at most one frame in flight (its scratch buffers).
+    const auto lead = static_cast<std::uint64_t>(std::llround(config_.camera_latency / config_.time_step));
+    camera_lead_.push_back(std::min(lead, camera_steps_.back() - 1));
   }
   frames_.resize(cameras_.size());
   camera_active_.assign(cameras_.size(), true);
   build();
 }
 
-Simulator::~Simulator() = default;
+Simulator::~Simulator() { dropPendingFrames(); }
 
 void Simulator::reset() { build(); }
 
@@ -66,7 +71,8 @@ void Simulator::build() {
   dWorldSetCFM(w->world, config_.joint_cfm);
   dWorldSetQuickStepNumIterations(w->world, config_.iterations);
   dWorldSetAutoDisableFlag(w->world, 0);
-  dWorldSetContactSurfaceLayer(w->world, 0.0);
+  dWorldSetQuickStepW(w->world, config_.over_relaxation);
+  dWorldSetContactSurfaceLayer(w->world, config_.contact_surface_layer);
 
   buildEnvironment(*w, scenario_, config_);
   const Eigen::VectorXd q0 = buildRobot(*w, model_, config_, scenario_);
@@ -75,6 +81,7 @@ void Simulator::build() {
   w->imu_velocity = Eigen::Vector3d::Zero();
 
   // Commit.
+  dropPendingFrames();
   world_ = std::move(w);
   q_ref_ = q0;
   time_ = 0.0;
@@ -298,6 +305,7 @@ SceneView Simulator::sceneView() const {
 }
 
 void Simulator::renderCamera(std::size_t i) {
+  publishDueFrames(true);
   const auto start = std::chrono::steady_clock::now();
   CameraFrame& frame = frames_.at(i);
   const std::uint64_t sequence = frame.sequence + 1;
@@ -309,9 +317,66 @@ void Simulator::renderCamera(std::size_t i) {
 }
 
 void Simulator::renderDueCameras() {
+  publishDueFrames(false);
+  // Cameras without latency render here; the others are captured now (scene, pose, seed: all
+  // that decides the image) and rendered on a worker thread while the physics runs on, one job
+  // per publication step.
+  std::vector<std::unique_ptr<PendingFrames>> jobs;
   for (std::size_t i = 0; i < cameras_.size(); ++i) {
-    if (camera_active_[i] && step_count_ % camera_steps_[i] == 0) renderCamera(i);
+    if (!camera_active_[i]) continue;
+    if (camera_lead_[i] == 0) {
+      if (step_count_ % camera_steps_[i] == 0) renderCamera(i);
+      continue;
+    }
+    if ((step_count_ + camera_lead_[i]) % camera_steps_[i] != 0) continue;
+    const std::uint64_t publish_step = step_count_ + camera_lead_[i];
+    auto job = std::find_if(jobs.begin(), jobs.end(), [&](const auto& j) { return j->publish_step == publish_step; });
+    if (job == jobs.end()) {
+      jobs.push_back(std::make_unique<PendingFrames>());
+      jobs.back()->publish_step = publish_step;
+      job = jobs.end() - 1;
+    }
+    CameraFrame frame;
+    frame.stamp = time_;
+    frame.sequence = frames_[i].sequence + 1;
+    frame.world_from_optical = world_->linkPose(camera_links_[i]);
+    (*job)->cameras.push_back(i);
+    (*job)->seeds.push_back((static_cast<std::uint64_t>(config_.seed) << 32) ^ (i << 24) ^ frame.sequence);
+    (*job)->frames.push_back(std::move(frame));
   }
+  if (jobs.empty()) return;
+  const SceneView view = sceneView();
+  for (std::unique_ptr<PendingFrames>& job : jobs) {
+    PendingFrames* raw = job.get();
+    raw->done = std::async(std::launch::async, [this, raw, view] {
+      const auto start = std::chrono::steady_clock::now();
+      for (std::size_t j = 0; j < raw->cameras.size(); ++j) {
+        cameras_[raw->cameras[j]].render(view, raw->frames[j].world_from_optical, raw->seeds[j], raw->frames[j]);
+      }
+      raw->seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    });
+    // Keep pending_ in publication order.
+    const auto at = std::upper_bound(pending_.begin(), pending_.end(), raw->publish_step,
+                                     [](std::uint64_t step, const auto& p) { return step < p->publish_step; });
+    pending_.insert(at, std::move(job));
+  }
+}
+
+void Simulator::publishDueFrames(bool all) {
+  while (!pending_.empty() && (all || pending_.front()->publish_step <= step_count_)) {
+    PendingFrames& job = *pending_.front();
+    job.done.get();  // waits for the worker; rethrows its exception
+    for (std::size_t j = 0; j < job.cameras.size(); ++j) frames_[job.cameras[j]] = std::move(job.frames[j]);
+    camera_seconds_ += job.seconds;
+    pending_.pop_front();
+  }
+}
+
+void Simulator::dropPendingFrames() {
+  for (const std::unique_ptr<PendingFrames>& job : pending_) {
+    if (job->done.valid()) job->done.wait();
+  }
+  pending_.clear();
 }
 
 }  // namespace safe_locomotion::sim

@@ -7,6 +7,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstring>
 
 namespace safe_locomotion::sim {
 namespace {
@@ -207,6 +208,48 @@ TEST(Camera, RobotCamerasSeeTheScenario) {
     return d.empty() ? 0.0f : d[d.size() / 2];
   };
   EXPECT_GT(median(front.depth), median(down.depth) + 0.5);
+}
+
+// Frames rendered on the worker thread: they appear at the camera rate, stamped camera_latency
+// earlier, posed where the camera was at that capture time, and two runs give the same images
+// whatever the thread timing; with no latency they appear in the step, stamped then.
+TEST(Camera, LatentFramesAreDeterministicAndStampedAtCapture) {
+  struct Case {
+    const char* name;
+    double latency;   // [s]
+    double stamp;     // expected stamp of the first frame [s]
+  };
+  for (const Case c : {Case{"in_step", 0.0, 0.1}, Case{"latency_50ms", 0.05, 0.05}, Case{"latency_capped", 0.5, 0.001}}) {
+    SimConfig config = test::quietConfig();
+    config.cameras_enabled = true;
+    config.camera_latency = c.latency;
+    scenario::Scenario scene = test::flatScenario();
+    scene.materials["sponge"] = test::material("sponge", 3, 1e4, 1e2, 0.9, {0.9, 0.8, 0.1});
+    scene.objects.push_back(test::box("sponge_block", "sponge", {0.3, 0.4, 0.05}, {0.45, 0.0, 0.025}));
+    const RobotModel model = RobotModel::fromFile(test::kUrdfPath);
+    Simulator a(model, config, scene);
+    Simulator b(model, config, scene);
+    std::vector<Eigen::Isometry3d> camera_at;  // camera pose after every step of run a
+    for (int i = 0; i < 100; ++i) {
+      ASSERT_EQ(a.cameraFrame(0).sequence, 0u) << c.name << " step " << i;
+      a.step();
+      camera_at.push_back(a.linkPose("camera_down_optical_frame"));
+    }
+    b.run(0.1);
+    for (std::size_t cam = 0; cam < a.cameraCount(); ++cam) {
+      const CameraFrame& fa = a.cameraFrame(cam);
+      const CameraFrame& fb = b.cameraFrame(cam);
+      EXPECT_EQ(fa.sequence, 1u) << c.name << " camera " << cam << ": one frame at 10 Hz after 0.1 s";
+      EXPECT_NEAR(fa.stamp, c.stamp, 1e-9) << c.name << " camera " << cam;
+      EXPECT_EQ(fa.rgb, fb.rgb) << c.name << " camera " << cam;
+      EXPECT_EQ(fa.label, fb.label) << c.name << " camera " << cam;
+      ASSERT_EQ(fa.depth.size(), fb.depth.size()) << c.name;
+      EXPECT_EQ(0, std::memcmp(fa.depth.data(), fb.depth.data(), fa.depth.size() * sizeof(float))) << c.name;
+    }
+    const auto capture_step = static_cast<std::size_t>(std::llround(c.stamp / config.time_step)) - 1;
+    EXPECT_TRUE(a.cameraFrame(0).world_from_optical.isApprox(camera_at[capture_step], 1e-12)) << c.name;
+    EXPECT_GT(a.cameraSeconds(), 0.0) << c.name;
+  }
 }
 
 }  // namespace

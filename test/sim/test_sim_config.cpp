@@ -28,6 +28,10 @@ TEST(SimConfig, ShippedFilesMatchTheDefaults) {
   EXPECT_EQ(loaded.iterations, d.iterations);
   EXPECT_EQ(loaded.servo_gain, d.servo_gain);
   EXPECT_EQ(loaded.universal_joints, d.universal_joints);
+  EXPECT_EQ(loaded.over_relaxation, d.over_relaxation);
+  EXPECT_EQ(loaded.contact_surface_layer, d.contact_surface_layer);
+  EXPECT_EQ(loaded.contact_reduction, d.contact_reduction);
+  EXPECT_EQ(loaded.camera_latency, d.camera_latency);
   EXPECT_EQ(loaded.fall_tilt, d.fall_tilt);
   EXPECT_EQ(loaded.gyro_noise, d.gyro_noise);
   EXPECT_EQ(loaded.seed, d.seed);
@@ -40,7 +44,7 @@ TEST(SimConfig, ShippedFilesMatchTheDefaults) {
   ASSERT_EQ(loaded.robot.cameras.size(), 2u);
   EXPECT_EQ(loaded.robot.cameras[0].width, 320);
   EXPECT_EQ(loaded.robot.cameras[0].depth_noise, d.robot.cameras[0].depth_noise);
-  EXPECT_GE(loaded.iterations, 50);
+  EXPECT_GE(loaded.iterations, 15);  // fewer fail the standing and stiffness accuracy tests
 }
 
 TEST(SimConfig, OverridesApply) {
@@ -65,6 +69,10 @@ TEST(SimConfig, BadFilesAreErrorsAndChangeNothing) {
       {"unknown_camera", "cameras:\n  camera_side: {width: 10}\n", "camera_side"},
       {"nan", "gravity: .nan\n", "gravity"},
       {"yaml_syntax", "time_step: [0.001\n", "YAML"},
+      {"over_relaxation_2", "over_relaxation: 2.0\n", "over_relaxation"},
+      {"negative_surface_layer", "contact_surface_layer: -0.001\n", "contact_surface_layer"},
+      {"negative_latency", "camera_latency: -0.05\n", "camera_latency"},
+      {"reduction_not_bool", "contact_reduction: sometimes\n", "contact_reduction"},
   };
   for (const auto& c : cases) {
     SimConfig config;

@@ -5,7 +5,10 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <map>
+#include <numeric>
+#include <vector>
 
 namespace safe_locomotion::sim {
 namespace {
@@ -15,6 +18,7 @@ struct StandingCase {
   std::string solver;
   int grid;
   bool universal_joints;
+  int iterations;  // quickstep iterations; 0: the default
 };
 
 std::ostream& operator<<(std::ostream& os, const StandingCase& c) { return os << c.name; }
@@ -28,6 +32,7 @@ TEST_P(Standing, WeightOnSensorsAndNoDrift) {
   config.robot.sole.grid_x = c.grid;
   config.robot.sole.grid_y = c.grid;
   config.universal_joints = c.universal_joints;
+  if (c.iterations > 0) config.iterations = c.iterations;
   Simulator sim(RobotModel::fromFile(test::kUrdfPath), config, test::flatScenario());
   const double weight = sim.robotMass() * config.gravity;
 
@@ -62,10 +67,13 @@ TEST_P(Standing, WeightOnSensorsAndNoDrift) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Solvers, Standing,
-                         ::testing::Values(StandingCase{"quickstep_3x3", "quickstep", 3, true},
-                                           StandingCase{"quickstep_2x2", "quickstep", 2, true},
-                                           StandingCase{"quickstep_3x3_hinges_only", "quickstep", 3, false},
-                                           StandingCase{"worldstep_3x3", "world", 3, true}),
+                         ::testing::Values(StandingCase{"quickstep_3x3", "quickstep", 3, true, 0},
+                                           StandingCase{"quickstep_2x2", "quickstep", 2, true, 0},
+                                           StandingCase{"quickstep_3x3_15_iterations", "quickstep", 3, true, 15},
+                                           // Two hinges per hip and ankle: 24 more joint rows in
+                                           // 6-joint chains, which quickstep needs 50 iterations for.
+                                           StandingCase{"quickstep_3x3_hinges_only", "quickstep", 3, false, 50},
+                                           StandingCase{"worldstep_3x3", "world", 3, true, 0}),
                          [](const auto& info) { return std::string(info.param.name); });
 
 // Every link's simulated pose equals forward kinematics of the measured joint angles from the
@@ -75,6 +83,9 @@ TEST(Kinematics, SimulatedLinksMatchForwardKinematics) {
   for (const bool universal : {true, false}) {
     SimConfig config = test::quietConfig();
     config.universal_joints = universal;
+    // Hinges only: the 6-hinge leg chains agree with forward kinematics within 1 mrad from 50
+    // quickstep iterations on (the default universal joints need no more than the default).
+    if (!universal) config.iterations = 50;
     config.start_clearance = 0.3;
     Simulator sim(RobotModel::fromFile(test::kUrdfPath), config, test::flatScenario());
     sim.setBaseFixed(true);
@@ -99,6 +110,47 @@ TEST(Kinematics, SimulatedLinksMatchForwardKinematics) {
           << model.links()[i].name << " universal=" << universal;
     }
   }
+}
+
+// Contact reduction (the corners carry a sole flat on one face) changes neither the load on a
+// foot nor where on the sole it acts: over the slow fore-aft sway after touch-down, the left F/T
+// force and centre of pressure with and without it agree on average and step by step.
+TEST(Standing, ContactReductionKeepsForceAndCentreOfPressure) {
+  struct Trace {
+    std::vector<double> fz, cop_x;  // lfsensor Fz [N], -torque_y / Fz [m]
+    int touching{0};
+  };
+  const auto stand = [](bool reduction) {
+    SimConfig config = test::quietConfig();
+    config.contact_reduction = reduction;
+    Simulator sim(RobotModel::fromFile(test::kUrdfPath), config, test::flatScenario());
+    sim.run(0.3);
+    Trace t;
+    for (int i = 0; i < 2000; ++i) {
+      sim.step();
+      const Wrench& w = sim.state().wrenches[0];
+      t.fz.push_back(w.force.z());
+      t.cop_x.push_back(-w.torque.y() / w.force.z());
+    }
+    t.touching = sim.soleContactCount()[0];
+    EXPECT_FALSE(sim.fallen()) << "reduction=" << reduction;
+    return t;
+  };
+  const Trace full = stand(false);
+  const Trace reduced = stand(true);
+  EXPECT_EQ(full.touching, 9);
+  EXPECT_EQ(reduced.touching, 9) << "every point still counts as touching";
+  const auto mean = [](const std::vector<double>& v) { return std::accumulate(v.begin(), v.end(), 0.0) / v.size(); };
+  const double cop_mean = mean(full.cop_x);
+  double sway = 0.0, difference = 0.0;
+  for (std::size_t i = 0; i < full.cop_x.size(); ++i) {
+    sway += std::pow(full.cop_x[i] - cop_mean, 2) / full.cop_x.size();
+    difference += std::pow(full.cop_x[i] - reduced.cop_x[i], 2) / full.cop_x.size();
+  }
+  EXPECT_NEAR(mean(reduced.fz), mean(full.fz), 0.005 * mean(full.fz)) << "mean Fz [N]";
+  EXPECT_NEAR(mean(reduced.cop_x), cop_mean, 1e-3) << "mean CoP x [m]";
+  EXPECT_GT(std::sqrt(sway), 2e-3) << "the sway moves the CoP: the comparison can fail";
+  EXPECT_LT(std::sqrt(difference), 0.5 * std::sqrt(sway)) << "RMS CoP difference [m] vs RMS sway";
 }
 
 TEST(Standing, TotalMassIsThePapers) {

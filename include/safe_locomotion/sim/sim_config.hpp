@@ -79,11 +79,17 @@ struct RobotConfig {
 struct SimConfig {
   double time_step{0.001};             ///< physics step [s]
   std::string solver{"quickstep"};     ///< "quickstep" (iterative) or "world" (dWorldStep, direct)
-  int iterations{50};                  ///< quickstep iterations (>= 50)
+  int iterations{20};                  ///< quickstep iterations (accuracy tests pass from 15 on, see docs/simulation.md) [-]
+  double over_relaxation{1.3};         ///< quickstep SOR factor w (dWorldSetQuickStepW), in (0, 2) [-]
+  double contact_surface_layer{0.0};   ///< penetration ODE leaves uncorrected (dWorldSetContactSurfaceLayer) [m]
   double gravity{9.80665};             ///< [m/s^2]
   double joint_erp{0.2};               ///< ERP of the robot's joints [-]
   double joint_cfm{1e-9};              ///< CFM of the robot's joints [-]
   double servo_gain{300.0};            ///< position servo: commanded velocity = gain * error [1/s]
+  /// While every sole point touches the same flat face, only the grid's corners carry the sole
+  /// (each a corner's share of the whole-sole stiffness): same force, same support polygon and
+  /// CoP range, fewer constraint rows. Partial contacts (edges, steps) use every point.
+  bool contact_reduction{true};
   bool universal_joints{true};         ///< simulate intersecting perpendicular joint pairs as one universal joint
   double start_clearance{0.0005};      ///< soles start this far above the floor [m]
   double fall_waist_height{0.45};      ///< fallen when the waist is lower above the floor [m]
@@ -93,6 +99,11 @@ struct SimConfig {
   double force_noise{0.0};             ///< F/T force noise standard deviation [N]
   std::uint32_t seed{1};               ///< seed of every noise source
   bool cameras_enabled{true};
+  /// Simulated camera latency [s]: a frame captured at t is rendered on a worker thread while the
+  /// physics runs on and appears in cameraFrame() at t + latency (capped one step under the camera
+  /// period), so frames still appear at the camera rate: at t = k / rate, stamped t - latency.
+  /// 0: rendered inside step(), no thread. Either way the images depend on the capture time only.
+  double camera_latency{0.08};
   RobotConfig robot;
 };
 

@@ -11,7 +11,9 @@
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 
+#include <deque>
 #include <functional>
+#include <future>
 #include <memory>
 #include <string>
 #include <vector>
@@ -108,20 +110,37 @@ class Simulator {
   /// Number of cameras (RobotConfig::cameras).
   std::size_t cameraCount() const { return cameras_.size(); }
   /// Latest frame of camera i (rendered at its rate when cameras_enabled); empty before the first.
+  /// With a camera_latency its stamp is the capture time, camera_latency before it appeared.
   const CameraFrame& cameraFrame(std::size_t i) const { return frames_.at(i); }
-  /// Renders camera i now into its latest frame (whatever cameras_enabled says).
+  /// Renders camera i now into its latest frame (whatever cameras_enabled says); frames still being
+  /// rendered on the worker thread are finished and shown first.
   void renderCamera(std::size_t i);
   /// Switches the rendering of camera i at its rate on or off (on by default when cameras_enabled);
   /// a driver turns off cameras nobody listens to.
   void setCameraActive(std::size_t i, bool active) { camera_active_.at(i) = active; }
-  /// Wall time spent rendering so far [s].
+  /// Wall time spent rendering the frames shown so far, on whichever thread [s].
   double cameraSeconds() const { return camera_seconds_; }
+  /// Steps between a frame's capture and its appearance in cameraFrame() for camera i (0: rendered
+  /// inside step()).
+  std::uint64_t cameraLatencySteps(std::size_t i) const { return camera_lead_.at(i); }
 
  private:
   struct World;  // ODE handles and the robot's bodies and joints
   void build();
   void readSensors();
   void renderDueCameras();
+  void publishDueFrames(bool all);
+  void dropPendingFrames();
+
+  /// Frames captured at one step and rendered on a worker thread until their publication step.
+  struct PendingFrames {
+    std::uint64_t publish_step{0};
+    std::vector<std::size_t> cameras;
+    std::vector<std::uint64_t> seeds;  ///< noise seed per camera, fixed at capture
+    std::vector<CameraFrame> frames;
+    double seconds{0.0};  ///< render time, written by the worker [s]
+    std::future<void> done;
+  };
 
   RobotModel model_;
   SimConfig config_;
@@ -136,8 +155,10 @@ class Simulator {
   std::vector<int> camera_links_;
   std::vector<CameraFrame> frames_;
   std::vector<std::uint64_t> camera_steps_;  ///< steps between frames per camera
+  std::vector<std::uint64_t> camera_lead_;   ///< steps from capture to publication per camera
   std::vector<bool> camera_active_;
   double camera_seconds_{0.0};
+  std::deque<std::unique_ptr<PendingFrames>> pending_;  ///< in publication order; last member: drained first
 };
 
 }  // namespace safe_locomotion::sim
