@@ -13,9 +13,12 @@ find_package(catkin REQUIRED COMPONENTS
   actionlib_msgs
   diagnostic_msgs
   diagnostic_updater
+  dynamic_reconfigure
   geometry_msgs
   message_generation
   roscpp
+  rosgraph_msgs
+  roslib
   sensor_msgs
   std_msgs
   tf2
@@ -64,6 +67,7 @@ add_action_files(FILES
   PlanFootsteps.action
 )
 generate_messages(DEPENDENCIES actionlib_msgs geometry_msgs std_msgs)
+generate_dynamic_reconfigure_options(cfg/FootstepPlanner.cfg)
 
 catkin_package(
   INCLUDE_DIRS include
@@ -73,7 +77,7 @@ catkin_package(
     ${PROJECT_NAME}_terrain
     ${PROJECT_NAME}_planner
   CATKIN_DEPENDS
-    actionlib actionlib_msgs diagnostic_msgs diagnostic_updater geometry_msgs message_runtime roscpp sensor_msgs std_msgs tf2
+    actionlib actionlib_msgs diagnostic_msgs diagnostic_updater dynamic_reconfigure geometry_msgs message_runtime roscpp rosgraph_msgs roslib sensor_msgs std_msgs tf2
     tf2_eigen tf2_geometry_msgs tf2_ros visualization_msgs
 )
 
@@ -87,6 +91,7 @@ include(cmake/terrain.cmake)
 include(cmake/planner.cmake)
 include(cmake/control.cmake)
 include(cmake/sim.cmake)
+include(cmake/walking.cmake)
 # ROS wrappers and nodes: one file per node family, after ros.cmake makes ROS headers visible.
 include(cmake/ros.cmake)
 # scripts/setup, demo and test are developer entry points run from the source tree, not installed tools
@@ -94,6 +99,7 @@ include(cmake/ros.cmake)
 #catkin_lint: ignore uninstalled_script
 include(cmake/nodes_safety_cost_db.cmake)
 include(cmake/nodes_chidori_sim.cmake)
+include(cmake/nodes_footstep_planner.cmake)
 
 install(DIRECTORY include/${PROJECT_NAME}/
   DESTINATION ${CATKIN_PACKAGE_INCLUDE_DESTINATION}

@@ -4,6 +4,7 @@ find_package(urdfdom REQUIRED)
 add_library(${PROJECT_NAME}_control
   src/control/balance_monitor.cpp
   src/control/body_ik.cpp
+  src/control/body_mass_model.cpp
   src/control/body_target.cpp
   src/control/gait_generator.cpp
   src/control/gait_plan.cpp
@@ -15,6 +16,7 @@ add_library(${PROJECT_NAME}_control
   src/control/support_polygon.cpp
   src/control/swing_trajectory.cpp
   src/control/walking_config.cpp
+  src/control/walking_controller.cpp
 )
 target_include_directories(${PROJECT_NAME}_control PUBLIC ${CORE_INCLUDE_DIRS})
 target_include_directories(${PROJECT_NAME}_control SYSTEM PRIVATE ${urdfdom_INCLUDE_DIRS})

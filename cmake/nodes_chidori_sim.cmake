@@ -1,9 +1,10 @@
 # chidori_sim: ROS driver of the ODE simulation (wrapper class and node main).
 add_library(${PROJECT_NAME}_sim_ros
   src/ros/chidori_sim_ros.cpp
+  src/ros/walking_action_server.cpp
 )
 add_dependencies(${PROJECT_NAME}_sim_ros ${${PROJECT_NAME}_EXPORTED_TARGETS} ${catkin_EXPORTED_TARGETS})
-target_link_libraries(${PROJECT_NAME}_sim_ros ${PROJECT_NAME}_sim ${catkin_LIBRARIES})
+target_link_libraries(${PROJECT_NAME}_sim_ros ${PROJECT_NAME}_sim ${PROJECT_NAME}_control ${catkin_LIBRARIES})
 
 add_executable(chidori_sim src/nodes/chidori_sim_node.cpp)
 target_link_libraries(chidori_sim ${PROJECT_NAME}_sim_ros ${catkin_LIBRARIES})
@@ -12,6 +13,9 @@ if(CATKIN_ENABLE_TESTING)
   add_rostest_gtest(test_chidori_sim_node test/ros/chidori_sim.test test/ros/test_chidori_sim_node.cpp)
   target_link_libraries(test_chidori_sim_node ${catkin_LIBRARIES})
   add_dependencies(test_chidori_sim_node chidori_sim ${${PROJECT_NAME}_EXPORTED_TARGETS})
+  add_rostest_gtest(test_execute_footsteps test/ros/execute_footsteps.test test/ros/test_execute_footsteps.cpp)
+  target_link_libraries(test_execute_footsteps ${catkin_LIBRARIES})
+  add_dependencies(test_execute_footsteps chidori_sim ${${PROJECT_NAME}_EXPORTED_TARGETS})
 endif()
 
 install(TARGETS chidori_sim ${PROJECT_NAME}_sim_ros

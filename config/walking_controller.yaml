@@ -49,6 +49,27 @@ stance:
 balance:
   contact_force_threshold: 50.0  # a foot is in contact above this normal force [N] (hrpsys Stabilizer)
 
+# Feed-forward of the legs' own compliance: each sole is commanded further down its z axis by
+# leg_compliance times its planned load (robot_weight split by the support phase and, in double
+# support, by where the reference ZMP / the COG lies between the soles), so a loaded leg keeps its
+# length. Without it CHIDORI rolls toward the loaded foot as it shifts its weight (the sag under the
+# full weight is ~2 cm) and falls sideways before the first swing. The measured force is not used:
+# extending a leg by its own measured load is a loop of gain one (the robot hops).
+# urdf/chidori.urdf with config/chidori_robot.yaml: 1 / (1/k_rubber + 1/k_leg) = 1 / 3.4e4 N/m.
+compliance:
+  leg_compliance: 2.94e-5   # sole sag per newton of normal load [m/N]; 0 switches the compensation off
+  robot_weight: 657.0       # M g: 67 kg [N]
+  filter_time: 0.02         # time constant of the low-pass on the planned load [s]
+  # A loaded sole tilts on its rubber (rotational stiffness ~840 N m/rad, barely above m g z_c =
+  # 460 N m/rad, so the body rocks slowly and far on it: every ZMP offset becomes a lean twice as
+  # large). Ankle stabiliser: each loaded sole is turned by gain * lean + damping * lean rate of the
+  # waist (IMU orientation and gyro), which stiffens and damps that rocking. Tuned with
+  # test_walking_flat (quickstep 50 iterations): 0/0 falls in the 4th step, 1.0/0.05 lands within
+  # ~6 mm, 1.0/0.1 ~15 mm, 1.5/0.2 and more damping rock and fall.
+  sole_tilt_gain: 1.0       # ankle turn per radian of waist lean [-]; 0 switches it off
+  sole_tilt_damping: 0.05   # ankle turn per rad/s of waist lean rate (gyro) [s]
+  tilt_filter_time: 0.01    # low-pass on the commanded ankle turn [s]
+
 # Leg inverse kinematics (analytic start, damped least-squares refinement).
 ik:
   position_tolerance: 1.0e-6     # accepted position residual [m]; beyond it a pose is "unreachable"

@@ -16,6 +16,7 @@
     <param name="urdf" value="$(find safe_locomotion)/urdf/chidori.urdf"/>
     <param name="robot_config" value="$(find safe_locomotion)/config/chidori_robot.yaml"/>
     <param name="sim_config" value="$(find safe_locomotion)/config/chidori_sim.yaml"/>
+    <param name="walking_config" value="$(find safe_locomotion)/config/walking_controller.yaml"/>
     <param name="world" value="$(arg world_file)"/>
     <param name="real_time_factor" value="$(arg rate)"/>
     <param name="paused" value="$(arg paused)"/>

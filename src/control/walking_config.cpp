@@ -95,6 +95,13 @@ std::string validate(const WalkingControllerConfig& c) {
   if (!(c.ik.position_tolerance > 0.0) || !(c.ik.orientation_tolerance > 0.0) || c.ik.max_iterations < 1)
     return "ik: tolerances must be > 0 and max_iterations >= 1";
   if (!c.cog_in_waist.allFinite()) return "cog_in_waist must be finite";
+  if (!(c.compliance.leg_compliance >= 0.0) || !(c.compliance.filter_time >= 0.0) ||
+      !(c.compliance.robot_weight > 0.0) ||
+      !std::isfinite(c.compliance.leg_compliance + c.compliance.filter_time + c.compliance.robot_weight))
+    return "compliance: leg_compliance and filter_time must be finite and >= 0, robot_weight > 0";
+  if (!(std::abs(c.compliance.sole_tilt_gain) <= 2.0) || !(std::abs(c.compliance.sole_tilt_damping) <= 1.0) ||
+      !(c.compliance.tilt_filter_time >= 0.0 && std::isfinite(c.compliance.tilt_filter_time)))
+    return "compliance: sole_tilt_gain must be in [-2, 2], sole_tilt_damping in [-1, 1] [s], tilt_filter_time >= 0";
   return "";
 }
 
@@ -138,6 +145,14 @@ WalkingControllerConfig parseWalkingControllerConfig(const std::string& yaml, co
             .number("max_sole_distance", c.stance.max_sole_distance);
       })
       .section("balance", [&](Section& s) { s.number("contact_force_threshold", c.balance.contact_force_threshold); })
+      .section("compliance", [&](Section& s) {
+        s.number("leg_compliance", c.compliance.leg_compliance)
+            .number("robot_weight", c.compliance.robot_weight)
+            .number("filter_time", c.compliance.filter_time)
+            .number("sole_tilt_gain", c.compliance.sole_tilt_gain)
+            .number("sole_tilt_damping", c.compliance.sole_tilt_damping)
+            .number("tilt_filter_time", c.compliance.tilt_filter_time);
+      })
       .section("ik", [&](Section& s) {
         s.number("position_tolerance", c.ik.position_tolerance)
             .number("orientation_tolerance", c.ik.orientation_tolerance)

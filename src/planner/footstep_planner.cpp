@@ -72,7 +72,8 @@ double FootstepPlanner::heuristic(const Node& node, const FootPose2D& pose, cons
   if (node.root) return 0.0;
   switch (parameters_.heuristic) {
     case HeuristicMode::kDijkstra:
-      return dijkstra_.value(node.state.leg, pose, other);
+      return parameters_.lattice_resolution > 0.0 ? dijkstra_.value(node.state, pose, other)
+                                           : dijkstra_.value(node.state.leg, pose, other);
     case HeuristicMode::kPaper:
       return paperHeuristic(*graph_, pose, goal.foot[static_cast<std::size_t>(node.state.leg)], true);
     case HeuristicMode::kStep:
@@ -207,7 +208,8 @@ PlanResult FootstepPlanner::plan(const terrain::TerrainMap& map, const terrain::
   }
   if (parameters_.heuristic == HeuristicMode::kDijkstra) {
     const Clock::time_point t = Clock::now();
-    dijkstra_.build(graph, goal);
+    // At most half of the request's time for the coarse-lattice Dijkstra (cut short it stays admissible).
+    dijkstra_.build(graph, goal, 0.5 * time_limit - seconds(Clock::now() - start_time));
     stats.time_heuristic = seconds(Clock::now() - t);
   }
 
@@ -264,9 +266,11 @@ PlanResult FootstepPlanner::plan(const terrain::TerrainMap& map, const terrain::
       expansion_limit = true;
       break;
     }
-    if ((stats.expansions & 63u) == 0) {
+    // The clock on every expansion but the roots' (a few ns against the ~150 successors of one; with
+    // the lattice heuristic a whole plan may take only a dozen expansions).
+    if (!n.root || (stats.expansions & 255u) == 0) {
       const double elapsed = seconds(Clock::now() - start_time);
-      if (elapsed > time_limit) {
+      if (!n.root && elapsed > time_limit) {
         timed_out = true;
         break;
       }
@@ -283,6 +287,13 @@ PlanResult FootstepPlanner::plan(const terrain::TerrainMap& map, const terrain::
     const auto relax = [&](const LatticeState& state, std::uint64_t key, float z, double cost, bool is_goal) {
       ++stats.generated;
       const double g = n.g + cost;
+      double h = 0.0;
+      if (!is_goal) {
+        Node probe;
+        probe.state = state;
+        h = heuristic(probe, graph.pose(state), pose, goal);
+        if (std::isinf(h)) return;  // no goal reachable from there: never stored
+      }
       bool inserted;
       const std::uint32_t slot = *node_index_.findOrInsert(key, static_cast<std::uint32_t>(nodes_.size()), &inserted);
       if (inserted) {
@@ -301,8 +312,7 @@ PlanResult FootstepPlanner::plan(const terrain::TerrainMap& map, const terrain::
       m.g = g;
       m.parent = index;
       m.depth = static_cast<std::uint16_t>(n.depth + 1);
-      m.h = is_goal ? 0.0f : static_cast<float>(heuristic(m, graph.pose(state), pose, goal));
-      if (std::isinf(m.h)) return;
+      m.h = static_cast<float>(h);
       open_.push_back({g + epsilon * m.h, static_cast<float>(g), slot});
       std::push_heap(open_.begin(), open_.end(), heap_less);
     };

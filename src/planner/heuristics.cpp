@@ -1,6 +1,8 @@
 #include "safe_locomotion/planner/heuristics.hpp"
 
 #include <algorithm>
+#include <chrono>
+#include <cstdlib>
 #include <cmath>
 #include <functional>
 #include <limits>
@@ -10,6 +12,24 @@
 namespace safe_locomotion::planner {
 namespace {
 constexpr float kInf = std::numeric_limits<float>::infinity();
+/// Headings per heading group of the coarse lattice: 1 (grouping 3 headings made the bound looser
+/// and the Fig. 6 search 5x larger for a 3x cheaper Dijkstra).
+constexpr int kHeadingsPerGroup = 1;
+/// Most nodes of the lattice Dijkstra (4 bytes each, plus its queue): the 8 m x 8 m map at 0.02 m
+/// with 36 headings has 11.5 M.
+constexpr std::size_t kMaxLatticeNodes = std::size_t{1} << 24;
+
+int floorDiv(int a, int b) { return a >= 0 ? a / b : -((-a + b - 1) / b); }
+
+bool sameGoal(const GoalStance& a, const GoalStance& b) {
+  for (int i = 0; i < 2; ++i) {
+    if (a.foot[i].x != b.foot[i].x || a.foot[i].y != b.foot[i].y || a.foot[i].yaw != b.foot[i].yaw ||
+        a.on_map[i] != b.on_map[i]) {
+      return false;
+    }
+  }
+  return true;
+}
 }  // namespace
 
 void DijkstraHeuristic::buildLevels(FootstepGraph& graph) {
@@ -30,6 +50,20 @@ void DijkstraHeuristic::buildLevels(FootstepGraph& graph) {
   level_count_.assign(cells, 0);
   level_box_.assign(nodes * 4, 0.0f);
   fine_level_.assign(map.cellCount(), 255);
+  lm_ = p.lattice_resolution > 0.0 ? std::max(1, static_cast<int>(std::lround(p.lattice_resolution / map.resolution()))) : m_;
+  heading_group_ = std::min(kHeadingsPerGroup, p.heading_count);
+  group_count_ = (p.heading_count + heading_group_ - 1) / heading_group_;
+  // Bounded memory: on a map too big for the requested lattice cell, a coarser one (still admissible).
+  const auto lattice_nodes = [&](int m) {
+    return static_cast<std::size_t>((fine_x_ + m - 1) / m) * static_cast<std::size_t>((fine_y_ + m - 1) / m) *
+           static_cast<std::size_t>(group_count_) * 2;
+  };
+  while (lattice_nodes(lm_) > kMaxLatticeNodes) ++lm_;
+  lsize_x_ = (fine_x_ + lm_ - 1) / lm_;
+  lsize_y_ = (fine_y_ + lm_ - 1) / lm_;
+  cell_landing_.assign(static_cast<std::size_t>(lsize_x_) * static_cast<std::size_t>(lsize_y_), kInf);
+  cell_groups_.assign(cell_landing_.size(), 0ull);
+  cell_groups_known_.assign(cell_landing_.size(), 0ull);
   // Levels: the map cells of each coarse cell grouped by their lower bound of the safety cost.
   const float c_max = static_cast<float>(p.max_safety_cost);
   const float w_s = static_cast<float>(p.safety_weight);
@@ -43,12 +77,18 @@ void DijkstraHeuristic::buildLevels(FootstepGraph& graph) {
       const float cheap = graph.evaluator().costLowerBound(fine, p.min_supported_fraction);
       if (cheap > c_max) continue;
       float bound = kInf;
-      const int headings = graph.evaluator().headingInvariant(fine) ? 1 : p.heading_count;
+      const bool invariant = graph.evaluator().headingInvariant(fine);
+      const int headings = invariant ? 1 : p.heading_count;
       for (int h = 0; h < headings && bound > cheap; ++h) {
         const Foothold& f = graph.foothold(ix, iy, h);
         if (f.valid()) bound = std::min(bound, f.safety_cost);
       }
       if (std::isinf(bound)) continue;  // no sole centred here is ever usable
+      const std::size_t lattice_cell = static_cast<std::size_t>(iy / lm_) * lsize_x_ + ix / lm_;
+      cell_landing_[lattice_cell] = std::min(cell_landing_[lattice_cell], 1.0f + w_s * bound);
+      // A heading-invariant usable cell makes every heading group usable; else the lattice Dijkstra
+      // checks the node's headings when it reaches it (groupUsable).
+      if (invariant || group_count_ > 64) cell_groups_known_[lattice_cell] = cell_groups_[lattice_cell] = ~0ull;
       const std::size_t c = static_cast<std::size_t>(iy / m_) * size_x_ + ix / m_;
       int level = 0;
       while (level < level_count_[c] && level_cost_[c * kLevels + level] != w_s * bound) ++level;
@@ -76,10 +116,194 @@ void DijkstraHeuristic::buildLevels(FootstepGraph& graph) {
       fine_level_[fine] = static_cast<std::uint8_t>(level);
     }
   }
+  buildCoarseSteps(graph);
 }
 
-void DijkstraHeuristic::build(FootstepGraph& graph, const GoalStance& goal) {
-  if (levels_graph_ != &graph || levels_stamp_ != graph.terrainStamp()) buildLevels(graph);
+void DijkstraHeuristic::buildCoarseSteps(const FootstepGraph& graph) {
+  // Every fine step (dx, dy) from a fine cell of coarse cell X lands in coarse cell X + floor((x0 +
+  // dx) / m) for some x0 in [0, m): the offsets floor(dx / m) and floor((dx + m - 1) / m). The
+  // union over the headings of a group and over those offsets is the coarse node's successor set.
+  const LatticeSuccessors& successors = graph.successors();
+  const int headings = successors.headingCount();
+  coarse_predecessors_.assign(static_cast<std::size_t>(group_count_) * 2, {});
+  std::vector<std::uint8_t> seen;
+  int reach = 0;  // largest coarse offset of any step [cells]
+  for (int h = 0; h < headings; ++h) {
+    for (Leg swing : {Leg::kLeft, Leg::kRight}) {
+      for (const LatticeStep& step : successors.steps(h, swing)) {
+        reach = std::max({reach, std::abs(floorDiv(step.dx, lm_)) + 1, std::abs(floorDiv(step.dy, lm_)) + 1});
+      }
+    }
+  }
+  const int span = 2 * reach + 3;  // every coarse offset lies within +-span/2 cells
+  for (int group = 0; group < group_count_; ++group) {
+    for (Leg swing : {Leg::kLeft, Leg::kRight}) {
+      seen.assign(static_cast<std::size_t>(span * span * group_count_), 0);
+      for (int h = group * heading_group_; h < std::min(headings, (group + 1) * heading_group_); ++h) {
+        for (const LatticeStep& step : successors.steps(h, swing)) {
+          const int target = ((h + step.dheading) % headings + headings) % headings / heading_group_;
+          for (int ox : {floorDiv(step.dx, lm_), floorDiv(step.dx + lm_ - 1, lm_)}) {
+            for (int oy : {floorDiv(step.dy, lm_), floorDiv(step.dy + lm_ - 1, lm_)}) {
+              const std::size_t key =
+                  (static_cast<std::size_t>(oy + span / 2) * span + static_cast<std::size_t>(ox + span / 2)) *
+                      static_cast<std::size_t>(group_count_) +
+                  static_cast<std::size_t>(target);
+              if (seen[key]) continue;
+              seen[key] = 1;
+              // Index of the predecessor (ox, oy cells back, heading group `group`, the other leg)
+              // relative to the node (its cell, group `target`, leg `swing`).
+              const std::int64_t delta =
+                  -(static_cast<std::int64_t>(oy) * lsize_x_ + ox) * group_count_ * 2 + (group - target) * 2 +
+                  (static_cast<int>(otherLeg(swing)) - static_cast<int>(swing));
+              coarse_predecessors_[static_cast<std::size_t>(target) * 2 + static_cast<std::size_t>(swing)].push_back(
+                  {static_cast<std::int16_t>(ox), static_cast<std::int16_t>(oy), static_cast<std::int16_t>(group),
+                   static_cast<std::int32_t>(delta)});
+            }
+          }
+        }
+      }
+    }
+  }
+}
+
+void DijkstraHeuristic::seedLattice(FootstepGraph& graph, const GoalStance& goal) {
+  // H(n) = least over the coarse successors n' of landing(n') + H(n'); at a node holding a pose near
+  // its leg's goal foot, the closing step onto the other goal foot also ends the plan.
+  const std::size_t cells = static_cast<std::size_t>(lsize_x_) * static_cast<std::size_t>(lsize_y_);
+  lattice_clamp_ = kInf;
+  lattice_to_go_.assign(cells * static_cast<std::size_t>(group_count_) * 2, kInf);
+  // Dial's buckets of width 1: every landing costs >= 1, so a node's bucket is final when reached.
+  float longest = 1.0f;
+  for (const float landing : cell_landing_) {
+    if (!std::isinf(landing)) longest = std::max(longest, landing);
+  }
+  const terrain::TerrainMap& map = *graph.map();
+  const PlannerParameters& p = graph.parameters();
+  float seed_max = 1.0f;
+  for (Leg leg : {Leg::kLeft, Leg::kRight}) {
+    const LatticeState& target = goal.snapped[static_cast<std::size_t>(otherLeg(leg))];
+    if (!goal.on_map[0] || !goal.on_map[1]) continue;
+    const Foothold& f = graph.foothold(target.ix, target.iy, target.heading);
+    if (f.valid()) seed_max = std::max(seed_max, static_cast<float>(stepCost(p.safety_weight, f.safety_cost)));
+  }
+  buckets_.assign(static_cast<std::size_t>(std::ceil(std::max(longest, seed_max))) + 2, {});
+  bucket_ = 0;
+  queued_ = 0;
+  lattice_done_.assign(lattice_to_go_.size(), false);
+  const auto push = [&](std::size_t node, float value) {
+    lattice_to_go_[node] = value;
+    buckets_[static_cast<std::size_t>(value) % buckets_.size()].push_back(static_cast<std::uint32_t>(node));
+    ++queued_;
+  };
+  const int radius = static_cast<int>(std::ceil(p.goal_position_tolerance / map.resolution()));
+  const int turns = static_cast<int>(std::ceil(p.goal_yaw_tolerance / (2.0 * M_PI / p.heading_count)));
+  for (Leg leg : {Leg::kLeft, Leg::kRight}) {
+    const LatticeState& target = goal.snapped[static_cast<std::size_t>(otherLeg(leg))];
+    if (!goal.on_map[0] || !goal.on_map[1]) continue;
+    const Foothold& f = graph.foothold(target.ix, target.iy, target.heading);
+    if (!f.valid()) continue;
+    const float close_cost = static_cast<float>(stepCost(p.safety_weight, f.safety_cost));
+    const LatticeState& s = goal.snapped[static_cast<std::size_t>(leg)];
+    for (int dy = -radius; dy <= radius; ++dy) {
+      for (int dx = -radius; dx <= radius; ++dx) {
+        for (int dh = -turns; dh <= turns; ++dh) {
+          const LatticeState t{s.ix + dx, s.iy + dy, ((s.heading + dh) % p.heading_count + p.heading_count) % p.heading_count, leg};
+          if (!map.contains(t.ix, t.iy) || !graph.nearGoal(goal, graph.pose(t), leg)) continue;
+          const std::size_t node = latticeNode(t.ix / lm_, t.iy / lm_, t.heading / heading_group_, leg);
+          if (close_cost < lattice_to_go_[node]) push(node, close_cost);
+        }
+      }
+    }
+  }
+}
+
+bool DijkstraHeuristic::groupUsable(FootstepGraph& graph, std::size_t cell, int group) {
+  if (group_count_ > 64) return true;  // no mask: every group of a cell with a usable sole counts
+  const std::uint64_t bit = 1ull << group;
+  if ((cell_groups_known_[cell] & bit) == 0) {
+    cell_groups_known_[cell] |= bit;
+    const int x0 = static_cast<int>(cell % static_cast<std::size_t>(lsize_x_)) * lm_;
+    const int y0 = static_cast<int>(cell / static_cast<std::size_t>(lsize_x_)) * lm_;
+    const int headings = graph.parameters().heading_count;
+    for (int iy = y0; iy < std::min(y0 + lm_, fine_y_); ++iy) {
+      for (int ix = x0; ix < std::min(x0 + lm_, fine_x_); ++ix) {
+        for (int h = group * heading_group_; h < std::min(headings, (group + 1) * heading_group_); ++h) {
+          if (graph.probe(ix, iy, h).valid()) {
+            cell_groups_[cell] |= bit;
+            return true;
+          }
+        }
+      }
+    }
+  }
+  return (cell_groups_[cell] & bit) != 0;
+}
+
+bool DijkstraHeuristic::runLattice(FootstepGraph& graph, double time_budget) {
+  const auto started = std::chrono::steady_clock::now();
+  const std::size_t ring = buckets_.size();
+  std::size_t pops = 0;
+  while (queued_ > 0) {
+    std::vector<std::uint32_t>& bucket = buckets_[bucket_ % ring];
+    // Entries pushed while this bucket is processed land in later buckets (landings cost >= 1), and
+    // an entry holds only the node: its value is read back (a stale entry finds its node done or
+    // its value in a later bucket).
+    while (!bucket.empty()) {
+      const std::uint32_t node = bucket.back();
+      bucket.pop_back();
+      --queued_;
+      const float value = lattice_to_go_[node];
+      if (lattice_done_[node] || static_cast<std::size_t>(value) != bucket_) continue;  // stale
+      if ((++pops & 4095u) == 0 &&
+          std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count() > time_budget) {
+        // Every node not settled yet has H >= this bucket's floor: clamping there keeps h a
+        // consistent lower bound. The entry goes back, so a later call resumes exactly here.
+        bucket.push_back(node);
+        ++queued_;
+        lattice_clamp_ = static_cast<float>(bucket_);
+        return false;
+      }
+      const Leg leg = static_cast<Leg>(node & 1u);
+      const std::size_t rest = node >> 1;
+      const int group = static_cast<int>(rest % static_cast<std::size_t>(group_count_));
+      const std::size_t c = rest / static_cast<std::size_t>(group_count_);
+      lattice_done_[node] = true;
+      const float through = cell_landing_[c] + value;  // a step landing on this node, then its H
+      if (std::isinf(through) || !groupUsable(graph, c, group)) continue;  // no usable sole to land on
+      std::vector<std::uint32_t>& target = buckets_[static_cast<std::size_t>(through) % ring];
+      const int cx = static_cast<int>(c % static_cast<std::size_t>(lsize_x_));
+      const int cy = static_cast<int>(c / static_cast<std::size_t>(lsize_x_));
+      for (const CoarseStep& step :
+           coarse_predecessors_[static_cast<std::size_t>(group) * 2 + static_cast<std::size_t>(leg)]) {
+        const int px = cx - step.dx, py = cy - step.dy;
+        if (px < 0 || py < 0 || px >= lsize_x_ || py >= lsize_y_) continue;
+        const std::size_t from = static_cast<std::size_t>(static_cast<std::int64_t>(node) + step.node_delta);
+        if (through < lattice_to_go_[from]) {
+          lattice_to_go_[from] = through;
+          target.push_back(static_cast<std::uint32_t>(from));
+          ++queued_;
+        }
+      }
+    }
+    ++bucket_;
+  }
+  lattice_clamp_ = kInf;
+  // Done: give the queue's memory back (it peaks at a few entries per node).
+  std::vector<std::vector<std::uint32_t>>().swap(buckets_);
+  std::vector<bool>().swap(lattice_done_);
+  return true;
+}
+
+void DijkstraHeuristic::build(FootstepGraph& graph, const GoalStance& goal, double lattice_time_budget) {
+  const auto started = std::chrono::steady_clock::now();
+  const bool fresh_levels = levels_graph_ != &graph || levels_stamp_ != graph.terrainStamp();
+  if (fresh_levels) buildLevels(graph);
+  lattice_time_budget -= std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+  reused_ = !fresh_levels && have_goal_ && sameGoal(goal, last_goal_);
+  if (reused_) {  // the cost-to-go grids depend on the terrain, the cost table and the goal only
+    if (!lattice_complete_) lattice_complete_ = runLattice(graph, lattice_time_budget);  // resume where it stopped
+    return;
+  }
   tolerance_ = graph.parameters().goal_position_tolerance;
   one_step_reach_ = graph.successors().oneStepReach();
   two_step_reach_ = graph.successors().twoStepReach();
@@ -96,6 +320,16 @@ void DijkstraHeuristic::build(FootstepGraph& graph, const GoalStance& goal) {
     const auto i = static_cast<std::size_t>(leg);
     solve(two_step_reach_, &goal_[i], 1, 1.0f, &chain_to_go_[i]);
   }
+  if (graph.parameters().lattice_resolution > 0.0) {
+    seedLattice(graph, goal);
+    lattice_complete_ = runLattice(graph, lattice_time_budget);
+  } else {
+    lattice_to_go_.clear();  // off: latticeCostToGo() is 0
+    lattice_clamp_ = kInf;
+    lattice_complete_ = true;
+  }
+  last_goal_ = goal;
+  have_goal_ = true;
 }
 
 void DijkstraHeuristic::solve(double reach_radius, const Eigen::Vector2d* goals, int goal_count, float step,

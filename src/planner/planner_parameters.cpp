@@ -37,6 +37,9 @@ std::string validate(const PlannerParameters& p) {
   if (!finite(p.heuristic_resolution) || p.heuristic_resolution < 0.02 || p.heuristic_resolution > 1.0) {
     return "heuristic_resolution must be in [0.02, 1] [m]";
   }
+  if (!finite(p.lattice_resolution) || (p.lattice_resolution != 0.0 && (p.lattice_resolution < 0.02 || p.lattice_resolution > 1.0))) {
+    return "lattice_resolution must be 0 (off) or in [0.02, 1] [m]";
+  }
   const std::string support = terrain::validate(p.support);
   if (!support.empty()) return support;
   if (!(p.min_supported_fraction > 0.0 && p.min_supported_fraction <= 1.0)) return "min_supported_fraction must be in (0, 1]";
@@ -79,6 +82,7 @@ PlannerParameters parsePlannerParameters(const std::string& yaml_text, const std
   read("heuristic_weight", &p.heuristic_weight);
   read("max_safety_cost", &p.max_safety_cost);
   read("heuristic_resolution", &p.heuristic_resolution);
+  read("lattice_resolution", &p.lattice_resolution);
   read("support_tolerance", &p.support.support_tolerance);
   read("min_label_confidence", &p.support.min_label_confidence);
   read("unknown_fraction", &p.support.unknown_fraction);

@@ -63,6 +63,14 @@ ChidoriSimRos::ChidoriSimRos(ros::NodeHandle nh, ros::NodeHandle private_nh)
   publishStaticTransforms();
   publishClock();
   publishState();
+  // The walking / stance controller (execute_footsteps, stance_command, zmp, support_polygon); by
+  // default hosted when ~walking_config is given. It then owns the leg joints' references.
+  bool walking = false;
+  private_nh_.param("walking_controller", walking, private_nh_.hasParam("walking_config"));
+  if (walking) {
+    walking_ = std::make_unique<WalkingActionServer>(nh_, private_nh_, *this, urdf_path_, map_frame_, odom_frame_);
+    if (!walking_->configured()) return;
+  }
   configured_ = true;
   ROS_INFO_STREAM_NAMED("chidori_sim", "chidori_sim: world '" << sim_->scenario().name << "', "
                                                                 << sim_->robotMass() << " kg robot, step "

@@ -155,10 +155,13 @@ TEST(PlannerParameters, FileMatchesDefaultsAndBadValuesAreRejected) {
                         {"NaN c_max", "max_safety_cost: .nan"},
                         {"wrong type", "heading_count: many"},
                         {"zero time limit", "time_limit: 0"},
-                        {"negative unknown cost", "unknown_cost: -2"}};
+                        {"negative unknown cost", "unknown_cost: -2"},
+                        {"lattice cell below the map cell", "lattice_resolution: 0.01"},
+                        {"negative lattice cell", "lattice_resolution: -0.02"}};
   for (const Case& c : cases) {
     EXPECT_THROW(parsePlannerParameters(c.yaml), std::runtime_error) << c.name;
   }
+  EXPECT_EQ(parsePlannerParameters("lattice_resolution: 0").lattice_resolution, 0.0) << "0 switches it off";
   HeuristicMode mode = HeuristicMode::kNone;
   EXPECT_TRUE(parseHeuristic("paper", &mode));
   EXPECT_EQ(mode, HeuristicMode::kPaper);

@@ -199,7 +199,8 @@ TEST(FootstepPlanner, BadInputGivesTheRightStatusAndChangesNothing) {
   with("goal across the edge of the yellow foothold", [](PlanRequest* r) { r->goal = {1.45, -0.05, 0.0}; },
        PlanStatus::kGoalInObstacle);
   with("no foothold bridges the pit", [](PlanRequest*) {}, PlanStatus::kNoPath, &pit_only);
-  with("expansion limit", [](PlanRequest* r) { r->max_expansions = 20; }, PlanStatus::kPartialPlan);
+  // The plan has 10 steps, so needs at least 11 expansions (the heuristic is nearly exact here).
+  with("expansion limit", [](PlanRequest* r) { r->max_expansions = 6; }, PlanStatus::kPartialPlan);
   with("step limit", [](PlanRequest* r) {
     r->max_steps = 3;
     r->time_limit = 2.0;

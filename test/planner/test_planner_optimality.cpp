@@ -186,8 +186,53 @@ TEST(PlannerOptimality, HeuristicNeverExceedsTheTrueCostToGoOnThePlan) {
       remaining -= 1.0 + p.safety_weight * step.safety_cost;
       const FootPose2D& other = previous[static_cast<std::size_t>(otherLeg(step.leg))];
       EXPECT_LE(h.value(step.leg, step.pose, other), remaining + 1e-6) << "seed " << seed << " step " << i;
+      if (i + 1 < r.full_plan.size()) {  // the last step is the goal node itself (h = 0 there)
+        LatticeState state;
+        ASSERT_TRUE(graph.snap(step.pose, step.leg, &state));
+        EXPECT_LE(h.latticeCostToGo(state), remaining + 1e-5) << "seed " << seed << " step " << i;
+      }
       previous[static_cast<std::size_t>(step.leg)] = step.pose;
     }
     EXPECT_NEAR(remaining, 0.0, 1e-6);
   }
+}
+
+TEST(PlannerOptimality, LatticeBoundCutShortStaysBelowTheCompleteOneAndResumes) {
+  // A lattice Dijkstra stopped by its time budget clamps the unsettled nodes (still a lower bound);
+  // the next build for the same goal resumes it, and the result equals an uninterrupted build.
+  const FootstepModel model = smallModel();
+  const terrain::SafetyCostTable costs = smallCosts();
+  const scenario::Scenario scene = smallMap(2);
+  const terrain::TerrainMap map = terrain::rasterizeScenario(scene);
+  const PlanRequest request = requestFor(scene, model);
+  PlannerParameters p;
+  p.heading_count = 18;
+  FootstepPlanner planner(model, p);
+  const PlanResult r = planner.plan(map, costs, request);
+  ASSERT_EQ(r.status, PlanStatus::kOk) << describe(r);
+  FootstepGraph& graph = planner.graph();
+  const GoalStance goal = graph.goalStance(request.goal);
+  DijkstraHeuristic complete, cut;
+  complete.build(graph, goal);
+  cut.build(graph, goal, 0.0);  // stops at its first time check
+  ASSERT_GT(complete.latticeNodeCount(), 0u);
+  int checked = 0, lower = 0;
+  for (const PlannedFootstep& step : r.full_plan) {
+    LatticeState state;
+    ASSERT_TRUE(graph.snap(step.pose, step.leg, &state));
+    const double full = complete.latticeCostToGo(state);
+    const double partial = cut.latticeCostToGo(state);
+    EXPECT_LE(partial, full + 1e-9) << "step " << checked;
+    lower += partial < full - 1e-9;
+    ++checked;
+  }
+  cut.build(graph, goal);  // same terrain and goal: resumes, no budget
+  EXPECT_TRUE(cut.reused());
+  for (const PlannedFootstep& step : r.full_plan) {
+    LatticeState state;
+    graph.snap(step.pose, step.leg, &state);
+    EXPECT_DOUBLE_EQ(cut.latticeCostToGo(state), complete.latticeCostToGo(state));
+  }
+  EXPECT_GE(checked, 3);
+  RecordProperty("steps_below_complete_bound", lower);
 }

@@ -95,6 +95,14 @@ class FootstepGraph {
     }
     return cache_[slot];
   }
+  /// The foothold at a lattice pose: the cached one when evaluated before, else evaluated without
+  /// filling the cache (for scans over many poses that the search would mostly never use).
+  Foothold probe(int ix, int iy, int heading) {
+    const std::size_t key = map_->index(ix, iy) * static_cast<std::size_t>(parameters_.heading_count) +
+                            static_cast<std::size_t>(heading);
+    const std::uint32_t slot = cache_index_[key];
+    return slot == kNotCached ? evaluate(ix, iy, heading) : cache_[slot];
+  }
   /// The foothold under a continuous pose (snapped to the nearest lattice pose); kOffMap outside.
   Foothold footholdAt(const FootPose2D& pose);
 

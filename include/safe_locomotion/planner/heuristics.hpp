@@ -14,8 +14,14 @@
 //    one step cannot be jumped even when it is thinner than a coarse cell.
 // A second Dijkstra with landing cost 1 + w_s * s bounds steps and safety together (it sees detours),
 // and one per leg does the same for each foot's own chain (hops <= R2).
-// h = max(n_min + safety(p), combined(p), chain_leg(p) + chain_other(q)). It depends on the parent foot through n_min, so it is not consistent in
-// the strict sense; docs/planner.md discusses this.
+// A last Dijkstra runs backward over the coarse lattice itself: (coarse cell, heading group, leg),
+// whose edges are the real lattice successors mapped onto coarse nodes (every fine step from any
+// pose of a coarse node lands in one of the dilated coarse targets), each landing costing
+// 1 + w_s * (least safety bound of a usable sole in the target cell). It sees the headings (turning
+// towards a detour costs steps) and is consistent on its own; it is cached per (terrain, goal).
+// h = max(n_min + safety(p), combined(p), chain_leg(p) + chain_other(q), lattice(state)). It depends
+// on the parent foot through n_min, so it is not consistent in the strict sense; docs/planner.md
+// discusses this.
 //
 // "paper": Eq. 10 literally (not admissible; no bound): h = |p - p_g| / l_max + w_s sum_k s_k, with
 // s_k the cell costs at l_max spacing on the straight line from the foot to its goal foot.
@@ -24,6 +30,7 @@
 #include "safe_locomotion/planner/footstep_graph.hpp"
 
 #include <algorithm>
+#include <limits>
 #include <vector>
 
 namespace safe_locomotion::planner {
@@ -33,7 +40,11 @@ class DijkstraHeuristic {
   /// Builds the safety cost-to-go grid for `goal` on the graph's current terrain. The per-cell
   /// bounds (which need sole queries) are kept while the graph's terrain stamp is unchanged; only
   /// the Dijkstra from the goal runs again.
-  void build(FootstepGraph& graph, const GoalStance& goal);
+  void build(FootstepGraph& graph, const GoalStance& goal) { build(graph, goal, std::numeric_limits<double>::infinity()); }
+  /// Same, with a budget [s] for the coarse-lattice Dijkstra: when it runs out, the nodes not yet
+  /// settled get the last settled value (still a consistent lower bound, only looser). The result is
+  /// kept and reused while the terrain stamp and the goal are unchanged (and it was not cut short).
+  void build(FootstepGraph& graph, const GoalStance& goal, double lattice_time_budget);
 
   /// Lower bound of w_s * (sum of the safety costs of the remaining landings) from a foot at (x, y)
   /// [-]; infinity when no chain of landings reaches a goal foot.
@@ -50,6 +61,17 @@ class DijkstraHeuristic {
   /// hops <= R2 to its goal foot (landings counted 1 + w_s * s) [-].
   double chainCostToGo(Leg leg, double x, double y) const;
 
+  /// Lower bound of the whole remaining cost of a lattice state (its foot's cell, heading and leg)
+  /// from the backward Dijkstra over the coarse lattice [-]; infinity when no goal is reachable.
+  double latticeCostToGo(const LatticeState& state) const {
+    if (state.ix < 0 || state.iy < 0 || state.ix >= fine_x_ || state.iy >= fine_y_) {
+      return std::numeric_limits<double>::infinity();
+    }
+    if (lattice_to_go_.empty()) return 0.0;
+    return std::min(lattice_clamp_,
+                    lattice_to_go_[latticeNode(state.ix / lm_, state.iy / lm_, state.heading / heading_group_, state.leg)]);
+  }
+
   /// h of a node: the largest of stepsToGo + safetyCostToGo, combinedCostToGo, and the two feet's
   /// chain costs added [-].
   double value(Leg leg, const FootPose2D& foot, const FootPose2D& other) const {
@@ -57,9 +79,46 @@ class DijkstraHeuristic {
     return std::max({stepsToGo(leg, foot, other) + safetyCostToGo(foot.x, foot.y), combinedCostToGo(foot.x, foot.y),
                      chains});
   }
+  /// h of a lattice node [-]: latticeCostToGo() once the lattice Dijkstra is complete (consistent, and
+  /// nearly always the tightest), else the larger of it and value().
+  double value(const LatticeState& state, const FootPose2D& foot, const FootPose2D& other) const {
+    const double lattice = latticeCostToGo(state);
+    if (lattice_complete_ && !lattice_to_go_.empty()) return lattice;
+    return std::max(value(state.leg, foot, other), lattice);
+  }
+  /// True when the lattice Dijkstra settled every node (not cut short by its budget).
+  bool latticeComplete() const { return lattice_complete_ && !lattice_to_go_.empty(); }
+
+  /// Number of coarse lattice nodes of the last build (cells x heading groups x legs).
+  std::size_t latticeNodeCount() const { return lattice_to_go_.size(); }
+  /// True when the last build() reused the cost-to-go of the previous one (same terrain and goal).
+  bool reused() const { return reused_; }
 
  private:
+  /// A coarse lattice step: cell offsets and the target heading group.
+  struct CoarseStep {
+    std::int16_t dx;
+    std::int16_t dy;
+    std::int16_t group;
+    std::int32_t node_delta;  ///< predecessor's node index minus the node's
+  };
+
+  std::size_t latticeNode(int cx, int cy, int group, Leg leg) const {
+    return ((static_cast<std::size_t>(cy) * static_cast<std::size_t>(lsize_x_) + static_cast<std::size_t>(cx)) *
+                static_cast<std::size_t>(group_count_) +
+            static_cast<std::size_t>(group)) *
+               2 +
+           static_cast<std::size_t>(leg);
+  }
   void buildLevels(FootstepGraph& graph);
+  void buildCoarseSteps(const FootstepGraph& graph);
+  /// Starts the coarse-lattice Dijkstra: the nodes that can close the plan, with the closing cost.
+  void seedLattice(FootstepGraph& graph, const GoalStance& goal);
+  /// Runs (or resumes) it; false when the budget [s] ran out before every node was settled.
+  bool runLattice(FootstepGraph& graph, double time_budget);
+  /// True when some sole of heading group `group` centred in lattice cell `cell` is usable
+  /// (evaluated once, when first asked).
+  bool groupUsable(FootstepGraph& graph, std::size_t cell, int group);
   void solve(double reach_radius, const Eigen::Vector2d* goals, int goal_count, float step,
              std::vector<float>* cost_to_go) const;
   double lookup(const std::vector<float>& grid, double x, double y) const;
@@ -85,6 +144,28 @@ class DijkstraHeuristic {
   std::vector<float> safety_to_go_;       ///< per (coarse cell, level): H with landing cost w_s * s
   std::vector<float> combined_to_go_;     ///< per (coarse cell, level): H with landing cost 1 + w_s * s
   std::vector<float> chain_to_go_[2];     ///< per leg, per (coarse cell, level): H of the foot's own chain
+  // --- the coarse lattice ---
+  int lm_{2};                             ///< fine cells per lattice cell edge
+  int lsize_x_{0};
+  int lsize_y_{0};
+  int heading_group_{1};                  ///< headings per heading group
+  int group_count_{12};
+  std::vector<float> cell_landing_;       ///< per lattice cell: 1 + w_s * least safety bound; inf: none usable
+  std::vector<std::uint64_t> cell_groups_;  ///< per lattice cell: bit g set when heading group g has a usable sole
+  std::vector<std::uint64_t> cell_groups_known_;  ///< per lattice cell: bit g set once group g was checked
+  /// Per (target heading group, swing leg): the coarse steps leading there, as offsets from the
+  /// predecessor (whose leg is the other one).
+  std::vector<std::vector<CoarseStep>> coarse_predecessors_;
+  std::vector<float> lattice_to_go_;      ///< per coarse lattice node: H with landing cost 1 + w_s * s
+  std::vector<std::vector<std::uint32_t>> buckets_;  ///< Dial's ring of buckets of width 1 (node indices)
+  std::vector<bool> lattice_done_;        ///< settled nodes of the running Dijkstra
+  std::size_t bucket_{0};                 ///< floor of the values being settled
+  std::size_t queued_{0};                 ///< entries in the buckets
+  float lattice_clamp_{std::numeric_limits<float>::infinity()};  ///< H of the nodes left unsettled
+  bool lattice_complete_{false};
+  bool have_goal_{false};
+  bool reused_{false};
+  GoalStance last_goal_;
 };
 
 /// Eq. 10: h(N, N_g) = |p - p_g| / l_max + w_s * sum_k^{steps} s_k, with the steps k at l_max spacing

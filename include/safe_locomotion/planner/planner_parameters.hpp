@@ -28,6 +28,9 @@ struct PlannerParameters {
   double heuristic_weight{1.0};        ///< epsilon >= 1 of weighted A*: cost <= epsilon * optimal
   double max_safety_cost{10.0};        ///< c_max: footholds above it are never used [-]
   double heuristic_resolution{0.1};    ///< cell of the heuristic's Dijkstra grid [m]
+  /// dijkstra mode: cell of the backward Dijkstra over the coarse lattice (cell x heading x leg) [m];
+  /// 0 switches it off (the looser grid bounds only)
+  double lattice_resolution{0.02};
   // --- footholds ---
   terrain::SupportParameters support;  ///< support tolerance, label confidence, unknown share and cost
   double min_supported_fraction{0.9};  ///< share of the sole that must be supported (0, 1]

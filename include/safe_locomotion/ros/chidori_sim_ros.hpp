@@ -4,6 +4,7 @@
 // hosted in the driver (walking, stance) attach with addStepCallback() and the simulator's hook.
 #pragma once
 
+#include "safe_locomotion/ros/walking_action_server.hpp"
 #include "safe_locomotion/sim/simulator.hpp"
 
 #include <diagnostic_updater/diagnostic_updater.h>
@@ -84,6 +85,7 @@ class ChidoriSimRos {
   tf2_ros::TransformBroadcaster tf_broadcaster_;
   tf2_ros::StaticTransformBroadcaster static_broadcaster_;
   std::vector<std::function<void(const sim::Simulator&)>> step_callbacks_;
+  std::unique_ptr<WalkingActionServer> walking_;  ///< hosted walking controller (~walking_controller, ~walking_config)
 
   diagnostic_updater::Updater diagnostics_;
   ros::WallTime rate_wall_;   ///< start of the current real-time-factor window

@@ -1,0 +1,47 @@
+// Whole-body centre of gravity as a function of the leg joints, from the URDF's link masses. ROS-free.
+#pragma once
+
+#include "safe_locomotion/control/leg_geometry.hpp"
+
+#include <Eigen/Geometry>
+
+#include <array>
+#include <string>
+#include <vector>
+
+namespace safe_locomotion::control {
+
+/// Link masses and centres of mass along the URDF tree; the legs' revolute joints move, every other
+/// joint is taken at its zero (CHIDORI's arms are fixed).
+class BodyMassModel {
+ public:
+  /// An empty model (no mass; cogInWaist() returns zero).
+  BodyMassModel() = default;
+  /// Reads the tree; the legs' joint_names say which URDF joints take the LegJoints angles. Throws
+  /// LegGeometryError when the file cannot be parsed or `waist_link` is missing.
+  static BodyMassModel fromUrdf(const std::string& urdf_path, const std::array<LegGeometry, 2>& legs,
+                                const std::string& waist_link = "waist");
+
+  /// Centre of gravity in the waist frame for leg joints `q` (by index(Leg)) [m].
+  Eigen::Vector3d cogInWaist(const std::array<LegJoints, 2>& q) const;
+  /// Sum of the link masses [kg].
+  double totalMass() const { return total_mass_; }
+  /// True when the model has mass.
+  bool empty() const { return frames_.empty() || total_mass_ <= 0.0; }
+
+ private:
+  struct Frame {
+    int parent{-1};                                           // index into frames_, -1 for the root
+    Eigen::Isometry3d origin{Eigen::Isometry3d::Identity()};  // joint frame in the parent link frame
+    Eigen::Vector3d axis{Eigen::Vector3d::UnitZ()};           // revolute axis in the joint frame
+    int leg{-1};                                              // which leg's angle moves it, -1: fixed
+    int joint{-1};                                            // index into LegJoints
+    double mass{0.0};                                         // [kg]
+    Eigen::Vector3d com{Eigen::Vector3d::Zero()};             // in the link frame [m]
+  };
+  std::vector<Frame> frames_;  // parents before children
+  int waist_{0};
+  double total_mass_{0.0};
+};
+
+}  // namespace safe_locomotion::control

@@ -1,0 +1,75 @@
+// Stepping onto a fixed 0.08 m block and off it again (the block built in code on the flat world):
+// no fall, every sole lands within 2 cm and 3 degrees of its footstep, on top of the block when the
+// footstep is there, measured on the simulated sole.
+#include "walking_sim_util.hpp"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <iostream>
+
+namespace safe_locomotion::walking_test {
+namespace {
+
+constexpr double kBlockHeight = 0.08;  // [m]
+
+scenario::Scenario blockScenario() {
+  scenario::Scenario scene = scenario::loadScenario("config/worlds/flat.yaml");
+  scenario::Material block = scene.materials.at("floor");
+  block.name = "block";
+  block.label_id = 1;
+  scene.materials["block"] = block;
+  scenario::Object box;
+  box.name = "step_block";
+  box.shape = scenario::Shape::kBox;
+  // x from 0.33 to 0.57 m: the soles on it (x 0.45 +- 0.11) keep 1 cm from both edges, the soles
+  // before and after it (x 0.2 and 0.7) 2 cm.
+  box.size = Eigen::Vector3d(0.24, 0.8, kBlockHeight);
+  box.pose.translation() = Eigen::Vector3d(0.45, 0.0, kBlockHeight / 2);
+  box.material = "block";
+  box.fixed = true;
+  scene.objects.push_back(box);
+  return scene;
+}
+
+TEST(WalkingBlock, StepsOntoABlockAndOffIt) {
+  WalkingRig rig(blockScenario());
+  rig.standUp();
+  ASSERT_FALSE(HasFatalFailure());
+  const std::vector<sc::Footstep> steps{{sc::Leg::kRight, sole(0.2, -0.1)},
+                                        {sc::Leg::kLeft, sole(0.45, 0.1, kBlockHeight)},
+                                        {sc::Leg::kRight, sole(0.45, -0.1, kBlockHeight)},
+                                        {sc::Leg::kLeft, sole(0.7, 0.1)},
+                                        {sc::Leg::kRight, sole(0.7, -0.1)}};
+  double highest_sole = 0.0;
+  rig.on_tick = [&](const sc::ControllerOutput&) {
+    highest_sole = std::max(highest_sole, std::min(rig.sim().linkPose("l_sole").translation().z(),
+                                                   rig.sim().linkPose("r_sole").translation().z()));
+  };
+  ASSERT_TRUE(rig.walk(steps)) << "fell or timed out at t=" << rig.sim().time();
+  ASSERT_TRUE(rig.runUntil([&] { return rig.controller().atRest(); }, 3.0)) << "no rest";
+  const std::vector<sc::StepResult>& results = rig.controller().stepResults();
+  ASSERT_EQ(results.size(), steps.size());
+  double worst = 0.0;
+  for (const sc::StepResult& r : results) {
+    worst = std::max(worst, r.position_error);
+    EXPECT_LT(r.position_error, 0.02) << "step " << r.index << ": measured " << r.measured.translation().transpose()
+                                      << " planned " << r.planned.translation().transpose();
+    EXPECT_LT(r.yaw_error, 3.0 * M_PI / 180) << "step " << r.index;
+  }
+  // Both feet stood on the block at once (the lower sole was up there), and the robot is back down.
+  EXPECT_GT(highest_sole, kBlockHeight - 0.01);
+  EXPECT_NEAR(rig.sim().linkPose("l_sole").translation().z(), 0.0, 0.01);
+  EXPECT_NEAR(rig.sim().linkPose("r_sole").translation().z(), 0.0, 0.01);
+  EXPECT_FALSE(rig.sim().fallen());
+  std::cout << "worst sole error over " << results.size() << " steps: " << worst * 1000 << " mm\n";
+}
+
+}  // namespace
+}  // namespace safe_locomotion::walking_test
+
+int main(int argc, char** argv) {
+  ::testing::InitGoogleTest(&argc, argv);
+  return RUN_ALL_TESTS();
+}
