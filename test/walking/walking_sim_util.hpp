@@ -43,9 +43,8 @@ class WalkingRig {
     sim::SimConfig config;  // default noise (the seed varies it), no cameras
     config.cameras_enabled = false;
     config.seed = testSeed();
-    // The joint servos hold their posture under the full body weight only with enough solver
-    // iterations: at 20 the stance leg yields and the soles land up to ~2-3 cm off.
-    config.iterations = 50;
+    // The default 50 solver iterations: at 20 the stance leg yields under the full body weight and
+    // the soles land up to ~2-3 cm off (scripts/soak with WALKING_TEST_ITERATIONS=20: 2/20 within 2 cm).
     if (const char* it = std::getenv("WALKING_TEST_ITERATIONS")) config.iterations = std::atoi(it);
     sim_ = std::make_unique<sim::Simulator>(sim::RobotModel::fromFile(kUrdfPath), config, std::move(scene));
     const char* path = std::getenv("WALKING_CONTROLLER_CONFIG");  // another configuration to try
