@@ -7,6 +7,7 @@ heuristic: dijkstra         # dijkstra (admissible: optimal plans) | paper (Eq. 
 heuristic_weight: 1.0       # epsilon >= 1 of weighted A*; the plan costs at most epsilon x optimal (dijkstra mode)
 max_safety_cost: 10.0       # c_max: footholds whose safety cost exceeds it are never used [-]
 heuristic_resolution: 0.1   # cell of the heuristic's backward Dijkstra grid [m], in [0.02, 1]
+lattice_resolution: 0.02    # cell of the lattice-level backward Dijkstra (exact step bound) [m]; 0 = off, else in [0.02, 1]
 
 # --- footholds (sole query) ---
 support_tolerance: 0.015    # a cell supports the sole when within this of the sole plane [m]

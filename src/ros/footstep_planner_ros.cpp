@@ -151,6 +151,7 @@ bool FootstepPlannerRos::loadPlannerParams(planner::PlannerParameters* p) {
   param("heuristic_weight", p->heuristic_weight, d.heuristic_weight);
   param("max_safety_cost", p->max_safety_cost, d.max_safety_cost);
   param("heuristic_resolution", p->heuristic_resolution, d.heuristic_resolution);
+  param("lattice_resolution", p->lattice_resolution, d.lattice_resolution);
   param("support_tolerance", p->support.support_tolerance, d.support.support_tolerance);
   param("min_label_confidence", p->support.min_label_confidence, d.support.min_label_confidence);
   param("unknown_fraction", p->support.unknown_fraction, d.support.unknown_fraction);
