@@ -21,6 +21,6 @@ install(TARGETS ${PROJECT_NAME}_safety_ros safety_cost_db
   RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION}
 )
 
-catkin_install_python(PROGRAMS scripts/print_safety_costs
+catkin_install_python(PROGRAMS scripts/print_safety_costs scripts/plan_footsteps
   DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION}
 )
