@@ -32,14 +32,7 @@ struct Measured {
   int uses_metal{0};
 };
 
-PlanRequest requestFor(const scenario::Scenario& s, const FootstepModel& model) {
-  PlanRequest r;
-  const StancePose start{s.robot_start.x, s.robot_start.y, s.robot_start.yaw};
-  r.start_left = stanceFoot(start, Leg::kLeft, model.nominal_separation);
-  r.start_right = stanceFoot(start, Leg::kRight, model.nominal_separation);
-  r.goal = StancePose{s.goal->x, s.goal->y, s.goal->yaw};
-  return r;
-}
+using planner_scenes::requestFor;
 
 Measured run(const FootstepModel& model, PlannerParameters p, const terrain::TerrainMap& map,
              const terrain::SafetyCostTable& costs, const PlanRequest& request, int repetitions, bool warm_up = true) {

@@ -2,6 +2,7 @@
 #pragma once
 
 #include "safe_locomotion/planner/footstep_model.hpp"
+#include "safe_locomotion/planner/footstep_planner.hpp"
 #include "safe_locomotion/scenario/scenario.hpp"
 #include "safe_locomotion/terrain/safety_cost_table.hpp"
 
@@ -110,6 +111,18 @@ inline safe_locomotion::terrain::SafetyCostTable largeMapCosts() {
   t.set("debris", 6.0);
   t.set("pit", 100.0);
   return t;
+}
+
+/// Start feet at the scenario's start stance and its goal (shared by the tests and planner_bench).
+inline safe_locomotion::planner::PlanRequest requestFor(const Scenario& s,
+                                                        const safe_locomotion::planner::FootstepModel& model) {
+  using namespace safe_locomotion::planner;
+  PlanRequest r;
+  const StancePose start{s.robot_start.x, s.robot_start.y, s.robot_start.yaw};
+  r.start_left = stanceFoot(start, Leg::kLeft, model.nominal_separation);
+  r.start_right = stanceFoot(start, Leg::kRight, model.nominal_separation);
+  r.goal = StancePose{s.goal->x, s.goal->y, s.goal->yaw};
+  return r;
 }
 
 }  // namespace planner_scenes

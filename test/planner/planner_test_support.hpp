@@ -18,15 +18,7 @@ using namespace safe_locomotion::planner;
 
 inline FootstepModel chidori() { return loadFootstepModel("config/chidori_footsteps.yaml"); }
 
-/// Start feet at the scenario's start stance and its goal.
-inline PlanRequest requestFor(const scenario::Scenario& s, const FootstepModel& model) {
-  PlanRequest r;
-  const StancePose start{s.robot_start.x, s.robot_start.y, s.robot_start.yaw};
-  r.start_left = stanceFoot(start, Leg::kLeft, model.nominal_separation);
-  r.start_right = stanceFoot(start, Leg::kRight, model.nominal_separation);
-  r.goal = StancePose{s.goal->x, s.goal->y, s.goal->yaw};
-  return r;
-}
+using planner_scenes::requestFor;
 
 inline int countMaterial(const std::vector<PlannedFootstep>& steps, const std::string& material) {
   int n = 0;
