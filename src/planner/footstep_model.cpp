@@ -1,4 +1,5 @@
 #include "safe_locomotion/planner/footstep_model.hpp"
+#include "text_file.hpp"
 
 #include <yaml-cpp/yaml.h>
 
@@ -176,11 +177,7 @@ FootstepModel parseFootstepModel(const std::string& yaml_text, const std::string
 }
 
 FootstepModel loadFootstepModel(const std::string& path) {
-  std::ifstream file(path);
-  if (!file) throw std::runtime_error(path + ": cannot open the footstep model file");
-  std::stringstream text;
-  text << file.rdbuf();
-  return parseFootstepModel(text.str(), path);
+  return parseFootstepModel(readTextFile(path, "footstep model file"), path);
 }
 
 }  // namespace safe_locomotion::planner

@@ -1,10 +1,9 @@
 #include "safe_locomotion/planner/planner_parameters.hpp"
+#include "text_file.hpp"
 
 #include <yaml-cpp/yaml.h>
 
 #include <cmath>
-#include <fstream>
-#include <sstream>
 #include <stdexcept>
 
 namespace safe_locomotion::planner {
@@ -103,11 +102,7 @@ PlannerParameters parsePlannerParameters(const std::string& yaml_text, const std
 }
 
 PlannerParameters loadPlannerParameters(const std::string& path) {
-  std::ifstream file(path);
-  if (!file) throw std::runtime_error(path + ": cannot open the planner parameter file");
-  std::stringstream text;
-  text << file.rdbuf();
-  return parsePlannerParameters(text.str(), path);
+  return parsePlannerParameters(readTextFile(path, "planner parameter file"), path);
 }
 
 }  // namespace safe_locomotion::planner
