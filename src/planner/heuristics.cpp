@@ -135,6 +135,7 @@ void DijkstraHeuristic::buildCoarseSteps(const FootstepGraph& graph) {
       }
     }
   }
+  coarse_reach_ = reach;
   const int span = 2 * reach + 3;  // every coarse offset lies within +-span/2 cells
   for (int group = 0; group < group_count_; ++group) {
     for (Leg swing : {Leg::kLeft, Leg::kRight}) {
@@ -152,9 +153,10 @@ void DijkstraHeuristic::buildCoarseSteps(const FootstepGraph& graph) {
               seen[key] = 1;
               // Index of the predecessor (ox, oy cells back, heading group `group`, the other leg)
               // relative to the node (its cell, group `target`, leg `swing`).
+              const std::int64_t cells = static_cast<std::int64_t>(lsize_x_) * lsize_y_;
               const std::int64_t delta =
-                  -(static_cast<std::int64_t>(oy) * lsize_x_ + ox) * group_count_ * 2 + (group - target) * 2 +
-                  (static_cast<int>(otherLeg(swing)) - static_cast<int>(swing));
+                  -(static_cast<std::int64_t>(oy) * lsize_x_ + ox) +
+                  ((group - target) * 2 + (static_cast<int>(otherLeg(swing)) - static_cast<int>(swing))) * cells;
               coarse_predecessors_[static_cast<std::size_t>(target) * 2 + static_cast<std::size_t>(swing)].push_back(
                   {static_cast<std::int16_t>(ox), static_cast<std::int16_t>(oy), static_cast<std::int16_t>(group),
                    static_cast<std::int32_t>(delta)});
@@ -163,6 +165,11 @@ void DijkstraHeuristic::buildCoarseSteps(const FootstepGraph& graph) {
         }
       }
     }
+  }
+  // In memory order: the relaxations of one node then sweep its neighbourhood forwards.
+  for (std::vector<CoarseStep>& steps : coarse_predecessors_) {
+    std::sort(steps.begin(), steps.end(),
+              [](const CoarseStep& a, const CoarseStep& b) { return a.node_delta < b.node_delta; });
   }
 }
 
@@ -242,6 +249,9 @@ bool DijkstraHeuristic::groupUsable(FootstepGraph& graph, std::size_t cell, int 
 bool DijkstraHeuristic::runLattice(FootstepGraph& graph, double time_budget) {
   const auto started = std::chrono::steady_clock::now();
   const std::size_t ring = buckets_.size();
+  const std::size_t cells = static_cast<std::size_t>(lsize_x_) * static_cast<std::size_t>(lsize_y_);
+  float* const to_go = lattice_to_go_.data();  // not reloaded after every push
+  const int width = lsize_x_, height = lsize_y_;
   std::size_t pops = 0;
   while (queued_ > 0) {
     std::vector<std::uint32_t>& bucket = buckets_[bucket_ % ring];
@@ -263,27 +273,34 @@ bool DijkstraHeuristic::runLattice(FootstepGraph& graph, double time_budget) {
         lattice_clamp_ = static_cast<float>(bucket_);
         return false;
       }
-      const Leg leg = static_cast<Leg>(node & 1u);
-      const std::size_t rest = node >> 1;
-      const int group = static_cast<int>(rest % static_cast<std::size_t>(group_count_));
-      const std::size_t c = rest / static_cast<std::size_t>(group_count_);
+      const std::size_t c = node % cells;
+      const std::size_t plane = node / cells;
+      const Leg leg = static_cast<Leg>(plane & 1u);
+      const int group = static_cast<int>(plane >> 1);
       lattice_done_[node] = true;
       const float through = cell_landing_[c] + value;  // a step landing on this node, then its H
       if (std::isinf(through) || !groupUsable(graph, c, group)) continue;  // no usable sole to land on
       std::vector<std::uint32_t>& target = buckets_[static_cast<std::size_t>(through) % ring];
-      const int cx = static_cast<int>(c % static_cast<std::size_t>(lsize_x_));
-      const int cy = static_cast<int>(c / static_cast<std::size_t>(lsize_x_));
+      const int cx = static_cast<int>(c % static_cast<std::size_t>(width));
+      const int cy = static_cast<int>(c / static_cast<std::size_t>(width));
+      // Away from the border every predecessor is on the lattice: no bounds checks.
+      const bool interior = cx >= coarse_reach_ && cy >= coarse_reach_ && cx < width - coarse_reach_ &&
+                            cy < height - coarse_reach_;
+      std::size_t pushed = 0;
       for (const CoarseStep& step :
            coarse_predecessors_[static_cast<std::size_t>(group) * 2 + static_cast<std::size_t>(leg)]) {
-        const int px = cx - step.dx, py = cy - step.dy;
-        if (px < 0 || py < 0 || px >= lsize_x_ || py >= lsize_y_) continue;
+        if (!interior) {
+          const int px = cx - step.dx, py = cy - step.dy;
+          if (px < 0 || py < 0 || px >= width || py >= height) continue;
+        }
         const std::size_t from = static_cast<std::size_t>(static_cast<std::int64_t>(node) + step.node_delta);
-        if (through < lattice_to_go_[from]) {
-          lattice_to_go_[from] = through;
+        if (through < to_go[from]) {
+          to_go[from] = through;
           target.push_back(static_cast<std::uint32_t>(from));
-          ++queued_;
+          ++pushed;
         }
       }
+      queued_ += pushed;
     }
     ++bucket_;
   }

@@ -103,12 +103,12 @@ class DijkstraHeuristic {
     std::int32_t node_delta;  ///< predecessor's node index minus the node's
   };
 
+  /// One plane of cells per (heading group, leg): a node's predecessors lie in the few planes of
+  /// the neighbouring groups, close together in memory (the Dijkstra is bound by memory latency).
   std::size_t latticeNode(int cx, int cy, int group, Leg leg) const {
-    return ((static_cast<std::size_t>(cy) * static_cast<std::size_t>(lsize_x_) + static_cast<std::size_t>(cx)) *
-                static_cast<std::size_t>(group_count_) +
-            static_cast<std::size_t>(group)) *
-               2 +
-           static_cast<std::size_t>(leg);
+    const std::size_t plane = static_cast<std::size_t>(group) * 2 + static_cast<std::size_t>(leg);
+    return (plane * static_cast<std::size_t>(lsize_y_) + static_cast<std::size_t>(cy)) * static_cast<std::size_t>(lsize_x_) +
+           static_cast<std::size_t>(cx);
   }
   void buildLevels(FootstepGraph& graph);
   void buildCoarseSteps(const FootstepGraph& graph);
@@ -156,6 +156,7 @@ class DijkstraHeuristic {
   /// Per (target heading group, swing leg): the coarse steps leading there, as offsets from the
   /// predecessor (whose leg is the other one).
   std::vector<std::vector<CoarseStep>> coarse_predecessors_;
+  int coarse_reach_{0};                   ///< largest |dx|, |dy| of a coarse step [lattice cells]
   std::vector<float> lattice_to_go_;      ///< per coarse lattice node: H with landing cost 1 + w_s * s
   std::vector<std::vector<std::uint32_t>> buckets_;  ///< Dial's ring of buckets of width 1 (node indices)
   std::vector<bool> lattice_done_;        ///< settled nodes of the running Dijkstra
