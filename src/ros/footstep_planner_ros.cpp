@@ -7,6 +7,7 @@
 #include "safe_locomotion/terrain/scenario_rasterizer.hpp"
 
 #include <ros/package.h>
+#include <ros/topic.h>
 #include <safe_locomotion/Status.h>
 #include <tf2_eigen/tf2_eigen.h>
 #include <tf2_geometry_msgs/tf2_geometry_msgs.h>
@@ -41,6 +42,18 @@ FootstepPlannerRos::FootstepPlannerRos(ros::NodeHandle private_nh) : private_nh_
   footsteps_publisher_ = private_nh_.advertise<FootstepArray>("footsteps", 1, /*latch=*/true);
   markers_publisher_ = private_nh_.advertise<visualization_msgs::MarkerArray>("markers", 1, /*latch=*/true);
   table_subscriber_ = ros::NodeHandle().subscribe(table_topic_, 1, &FootstepPlannerRos::onTable, this);
+  // The database's table is latched, but its connection takes a moment: a plan before it arrives
+  // would see every material unknown, so the services wait for it (bounded).
+  if (table_wait_ > 0.0) {
+    ros::NodeHandle nh;
+    const auto first = ros::topic::waitForMessage<MaterialCostArray>(table_topic_, nh, ros::Duration(table_wait_));
+    if (first) {
+      onTable(first);
+    } else {
+      ROS_WARN_NAMED(kName, "no safety-cost table on %s after %.1f s: every material is unknown until one arrives",
+                     table_topic_.c_str(), table_wait_);
+    }
+  }
   if (!cloud_topic_.empty()) {
     cloud_subscriber_ = ros::NodeHandle().subscribe(cloud_topic_, 2, &FootstepPlannerRos::onCloud, this);
   }
@@ -97,6 +110,7 @@ bool FootstepPlannerRos::loadParams() {
   param("map_origin", map_origin_, std::vector<double>{-1.0, -4.0});
   param("map_size", map_size_, std::vector<double>{8.0, 8.0});
   param("tf_timeout", tf_timeout_, 0.2);
+  param("table_wait", table_wait_, 3.0);
   param("class_names", class_names_, std::vector<std::string>{});
   const terrain::FusionParameters f;
   param("fusion/min_z", fusion_parameters_.min_z, f.min_z);
@@ -122,6 +136,7 @@ bool FootstepPlannerRos::loadParams() {
   }
   if (!finite(map_margin_) || map_margin_ < 0.0) return fail("~map_margin must be >= 0 m");
   if (!finite(tf_timeout_) || tf_timeout_ < 0.0) return fail("~tf_timeout must be >= 0 s");
+  if (!finite(table_wait_) || table_wait_ < 0.0) return fail("~table_wait must be >= 0 s");
   if (map_origin_.size() != 2 || map_size_.size() != 2 || !finite(map_origin_[0]) || !finite(map_origin_[1]) ||
       !finite(map_size_[0]) || !finite(map_size_[1]) || map_size_[0] <= 0.0 || map_size_[1] <= 0.0) {
     return fail("~map_origin must be [x, y] and ~map_size [x, y] with sizes > 0 m");

@@ -83,6 +83,7 @@ class FootstepPlannerRos {
   std::vector<double> map_origin_{-1.0, -4.0};  // [m], cloud-only maps
   std::vector<double> map_size_{8.0, 8.0};      // [m], cloud-only maps
   double tf_timeout_{0.2};        // [s]
+  double table_wait_{3.0};        // how long the start waits for the first safety-cost table [s]
   std::vector<std::string> class_names_;
   terrain::FusionParameters fusion_parameters_;
   planner::FootstepModel model_;
