@@ -104,7 +104,7 @@ class DijkstraHeuristic {
   };
 
   /// One plane of cells per (heading group, leg): a node's predecessors lie in the few planes of
-  /// the neighbouring groups, close together in memory (the Dijkstra is bound by memory latency).
+  /// the neighbouring groups, close together in memory.
   std::size_t latticeNode(int cx, int cy, int group, Leg leg) const {
     const std::size_t plane = static_cast<std::size_t>(group) * 2 + static_cast<std::size_t>(leg);
     return (plane * static_cast<std::size_t>(lsize_y_) + static_cast<std::size_t>(cy)) * static_cast<std::size_t>(lsize_x_) +
