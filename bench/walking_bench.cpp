@@ -30,7 +30,7 @@ int main() {
   const char* urdf = "urdf/chidori.urdf";
   sim::SimConfig config;
   config.cameras_enabled = false;
-  config.iterations = 50;  // as the walking tests (test/walking/walking_sim_util.hpp)
+  // The simulator's default iterations, as the walking tests (test/walking/walking_sim_util.hpp).
   sim::Simulator simulator(sim::RobotModel::fromFile(urdf), config,
                            safe_locomotion::scenario::loadScenario("config/worlds/flat.yaml"));
   sc::WalkingControllerConfig cc = sc::loadWalkingControllerConfig("config/walking_controller.yaml");

@@ -3,7 +3,7 @@
 
 time_step: 0.001                # physics step [s] (1 kHz); contact ERP/CFM are recomputed from it
 solver: quickstep               # quickstep (iterative, O(rows x iterations)) or world (dWorldStep, direct)
-iterations: 50                  # quickstep iterations [-]; standing accuracy holds from 15, walking within 2 cm needs 50 (docs/simulation.md)
+iterations: 20                  # quickstep iterations [-]; standing accuracy and walking (with landing feedback) hold from 15 (docs/simulation.md)
 over_relaxation: 1.3            # quickstep SOR factor w (dWorldSetQuickStepW) [-]; more makes standing F/T worse
 contact_surface_layer: 0.0      # penetration left uncorrected [m]; the soft contacts need none
 contact_reduction: true         # a sole flat on one face is carried by its grid corners only (same force and CoP)

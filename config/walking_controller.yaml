@@ -70,6 +70,16 @@ compliance:
   sole_tilt_damping: 0.05   # ankle turn per rad/s of waist lean rate (gyro) [s]
   tilt_filter_time: 0.01    # low-pass on the commanded ankle turn [s]
 
+# Landing feedback: the swing leg's IK starts from the real waist (measured stance sole and stance
+# joints; its x, y and yaw against the plan), so the swing sole reaches its world target although
+# the loaded stance leg gives a little (servo give, rubber). A swing leg's correction follows the
+# live one with ramp_time, a support leg's returns to none with decay_time: no reference jumps.
+landing_feedback:
+  enabled: true
+  ramp_time: 0.05           # [s]
+  decay_time: 0.3           # [s]
+  max_offset: 0.05          # a larger live correction (a slip, a fall) is ignored [m]
+
 # Leg inverse kinematics (analytic start, damped least-squares refinement).
 ik:
   position_tolerance: 1.0e-6     # accepted position residual [m]; beyond it a pose is "unreachable"

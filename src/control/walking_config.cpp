@@ -33,6 +33,19 @@ class Section {
     return *this;
   }
 
+  Section& flag(const char* key, bool& field) {
+    known_[key] = true;
+    if (!node_ || node_.IsNull() || !node_[key]) return *this;
+    const YAML::Node value = node_[key];
+    try {
+      if (!value.IsScalar()) throw YAML::Exception(YAML::Mark::null_mark(), "");
+      field = value.as<bool>();
+    } catch (const YAML::Exception&) {
+      fail(where(key), "must be true or false");
+    }
+    return *this;
+  }
+
   Section& integer(const char* key, int& field) {
     double value = field;
     number(key, value);
@@ -102,6 +115,9 @@ std::string validate(const WalkingControllerConfig& c) {
   if (!(std::abs(c.compliance.sole_tilt_gain) <= 2.0) || !(std::abs(c.compliance.sole_tilt_damping) <= 1.0) ||
       !(c.compliance.tilt_filter_time >= 0.0 && std::isfinite(c.compliance.tilt_filter_time)))
     return "compliance: sole_tilt_gain must be in [-2, 2], sole_tilt_damping in [-1, 1] [s], tilt_filter_time >= 0";
+  if (!(c.landing.ramp_time >= 0.0) || !(c.landing.decay_time >= 0.0) || !(c.landing.max_offset > 0.0) ||
+      !std::isfinite(c.landing.ramp_time + c.landing.decay_time + c.landing.max_offset))
+    return "landing_feedback: ramp_time and decay_time must be finite and >= 0, max_offset > 0";
   return "";
 }
 
@@ -152,6 +168,12 @@ WalkingControllerConfig parseWalkingControllerConfig(const std::string& yaml, co
             .number("sole_tilt_gain", c.compliance.sole_tilt_gain)
             .number("sole_tilt_damping", c.compliance.sole_tilt_damping)
             .number("tilt_filter_time", c.compliance.tilt_filter_time);
+      })
+      .section("landing_feedback", [&](Section& s) {
+        s.flag("enabled", c.landing.enabled)
+            .number("ramp_time", c.landing.ramp_time)
+            .number("decay_time", c.landing.decay_time)
+            .number("max_offset", c.landing.max_offset);
       })
       .section("ik", [&](Section& s) {
         s.number("position_tolerance", c.ik.position_tolerance)

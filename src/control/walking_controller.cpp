@@ -48,7 +48,8 @@ WalkingController::WalkingController(const WalkingControllerConfig& config, cons
     : config_(checked(config)),
       body_(body),
       generator_(config.preview, config.gait),
-      stance_(stanceParameters(config)) {
+      stance_(stanceParameters(config)),
+      landing_(config.landing) {
   for (const LegGeometry& leg : body_.legs) {
     const std::string error = validate(leg);
     if (!error.empty()) throw std::invalid_argument("WalkingController: " + error);
@@ -58,6 +59,7 @@ WalkingController::WalkingController(const WalkingControllerConfig& config, cons
 
 std::string WalkingController::initialize(const MeasuredState& measured) {
   if (!finite(measured)) return "measured state has NaN or invalid poses";
+  landing_.reset();
   // Where the waist (and so the model COG) is now: the left sole seen through the left leg's FK.
   const Eigen::Isometry3d sole_in_waist = legForwardKinematics(body_.legs[0], measured.joints[0]);
   const Eigen::Isometry3d waist = measured.feet[0].sole_pose * sole_in_waist.inverse();
@@ -264,7 +266,10 @@ const ControllerOutput& WalkingController::update(const MeasuredState& measured)
   } else {
     current_ = stance_.step();
   }
-  const BodyIkResult ik = solveIk(compensateTilt(measured, compensateCompliance(current_)));
+  const BodyTarget commanded = compensateTilt(measured, compensateCompliance(current_));
+  BodyIkResult ik = solveIk(commanded);
+  landing_.apply(dt(), commanded, {measured.feet[0].sole_pose, measured.feet[1].sole_pose}, measured.joints, body_,
+                 config_.ik, &ik);
   output_.target = current_;
   output_.ik_ok = ik.ok();
   if (ik.ok()) output_.joints = {ik.legs[0].joints, ik.legs[1].joints};

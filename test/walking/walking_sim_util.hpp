@@ -43,8 +43,8 @@ class WalkingRig {
     sim::SimConfig config;  // default noise (the seed varies it), no cameras
     config.cameras_enabled = false;
     config.seed = testSeed();
-    // The default 50 solver iterations: at 20 the stance leg yields under the full body weight and
-    // the soles land up to ~2-3 cm off (scripts/soak with WALKING_TEST_ITERATIONS=20: 2/20 within 2 cm).
+    // The simulator's default solver iterations (20); the landing feedback keeps the soles within
+    // ~2 mm from 15 iterations on (without it the stance leg's give adds ~1 mm per step at 20).
     if (const char* it = std::getenv("WALKING_TEST_ITERATIONS")) config.iterations = std::atoi(it);
     sim_ = std::make_unique<sim::Simulator>(sim::RobotModel::fromFile(kUrdfPath), config, std::move(scene));
     const char* path = std::getenv("WALKING_CONTROLLER_CONFIG");  // another configuration to try

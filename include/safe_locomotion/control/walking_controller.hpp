@@ -128,6 +128,7 @@ class WalkingController {
   BodyMassModel mass_;
   GaitGenerator generator_;
   StanceMode stance_;
+  LandingFeedback landing_;
   ControllerMode mode_{ControllerMode::kUninitialized};
   ControllerOutput output_;
   BodyTarget current_;

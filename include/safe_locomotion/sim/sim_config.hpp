@@ -79,7 +79,7 @@ struct RobotConfig {
 struct SimConfig {
   double time_step{0.001};             ///< physics step [s]
   std::string solver{"quickstep"};     ///< "quickstep" (iterative) or "world" (dWorldStep, direct)
-  int iterations{50};                  ///< quickstep iterations: standing accuracy holds from 15, walking needs 50 (docs/simulation.md) [-]
+  int iterations{20};                  ///< quickstep iterations: standing and walking accuracy hold from 15 (docs/simulation.md) [-]
   double over_relaxation{1.3};         ///< quickstep SOR factor w (dWorldSetQuickStepW), in (0, 2) [-]
   double contact_surface_layer{0.0};   ///< penetration ODE leaves uncorrected (dWorldSetContactSurfaceLayer) [m]
   double gravity{9.80665};             ///< [m/s^2]
