@@ -30,7 +30,7 @@ install(TARGETS ${PROJECT_NAME}_control
 )
 
 if(CATKIN_ENABLE_TESTING)
-  foreach(name preview_controller gait_generator leg_kinematics stance_mode balance_monitor)
+  foreach(name preview_controller gait_generator leg_kinematics stance_mode balance_monitor landing_feedback)
     catkin_add_gtest(test_control_${name} test/control/test_${name}.cpp)
     target_link_libraries(test_control_${name} ${PROJECT_NAME}_control)
   endforeach()

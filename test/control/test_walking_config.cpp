@@ -51,6 +51,9 @@ TEST(WalkingConfig, BadFilesAreRejectedWithTheKey) {
       {"stance: {max_linear_velocity: 0}\n", "max_linear_velocity"},
       {"gait: [1, 2\n", "not valid YAML"},
       {"walk: {}\n", "walk: unknown key"},
+      {"landing_feedback: {enabled: maybe}\n", "landing_feedback.enabled: must be true or false"},
+      {"landing_feedback: {ramp_time: -0.1}\n", "landing_feedback: ramp_time"},
+      {"landing_feedback: {max_offset: 0}\n", "max_offset > 0"},
   };
   for (const Case& c : cases) {
     try {
