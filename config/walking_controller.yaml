@@ -64,7 +64,7 @@ compliance:
   # 460 N m/rad, so the body rocks slowly and far on it: every ZMP offset becomes a lean twice as
   # large). Ankle stabiliser: each loaded sole is turned by gain * lean + damping * lean rate of the
   # waist (IMU orientation and gyro), which stiffens and damps that rocking. Tuned with
-  # test_walking_flat (quickstep 50 iterations): 0/0 falls in the 4th step, 1.0/0.05 lands within
+  # test_walking_flat (quickstep 50 iterations, before the landing feedback): 0/0 falls in the 4th step, 1.0/0.05 lands within
   # ~6 mm, 1.0/0.1 ~15 mm, 1.5/0.2 and more damping rock and fall.
   sole_tilt_gain: 1.0       # ankle turn per radian of waist lean [-]; 0 switches it off
   sole_tilt_damping: 0.05   # ankle turn per rad/s of waist lean rate (gyro) [s]
