@@ -8,11 +8,11 @@ add_library(${PROJECT_NAME}_control
   src/control/body_target.cpp
   src/control/gait_generator.cpp
   src/control/gait_plan.cpp
+  src/control/landing_feedback.cpp
   src/control/leg_geometry.cpp
   src/control/leg_kinematics.cpp
   src/control/preview_controller.cpp
   src/control/riccati.cpp
-  src/control/landing_feedback.cpp
   src/control/stance_mode.cpp
   src/control/support_polygon.cpp
   src/control/swing_trajectory.cpp
