@@ -37,8 +37,8 @@ class Section {
     known_[key] = true;
     if (!node_ || node_.IsNull() || !node_[key]) return *this;
     const YAML::Node value = node_[key];
+    if (!value.IsScalar()) fail(where(key), "must be true or false");
     try {
-      if (!value.IsScalar()) throw YAML::Exception(YAML::Mark::null_mark(), "");
       field = value.as<bool>();
     } catch (const YAML::Exception&) {
       fail(where(key), "must be true or false");
