@@ -5,6 +5,7 @@ pkg_check_modules(URDFDOM REQUIRED urdfdom)
 find_package(Threads REQUIRED)  # camera frames render on a worker thread
 
 add_library(${PROJECT_NAME}_sim
+  src/sim/ball_joints.cpp
   src/sim/contact_generation.cpp
   src/sim/contact_model.cpp
   src/sim/environment_builder.cpp

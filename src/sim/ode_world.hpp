@@ -13,6 +13,7 @@
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 
+#include <array>
 #include <map>
 #include <mutex>
 #include <random>
@@ -77,11 +78,30 @@ struct OdeWorld {
   std::vector<Eigen::Isometry3d> link_in_group;  ///< link frame in the group's root-link frame
   /// How a movable joint is simulated: its own hinge or slider, or one axis of an ODE universal
   /// joint that replaces two revolute joints with intersecting perpendicular axes.
-  enum class DofKind { kHinge, kSlider, kUniversal1, kUniversal2 };
+  enum class DofKind { kHinge, kSlider, kUniversal1, kUniversal2, kBall };
   std::vector<dJointID> dof_joints;            ///< per movable joint
   std::vector<DofKind> dof_kind;
   std::vector<double> dof_lower, dof_upper, dof_effort, dof_velocity;
   dJointID base_fix{nullptr};
+
+  /// Three revolute joints with mutually perpendicular axes through one point (a spherical hip:
+  /// yaw, roll, pitch) as an ODE ball joint plus a 3-axis motor: 6 constraint rows and two bodies
+  /// instead of 12 rows and three bodies. The motor's axes are the joints' reciprocal basis, set
+  /// every step, so that each motor row drives (and its force limit bounds) one joint alone.
+  struct BallJoint {
+    dJointID ball{nullptr};
+    dJointID motor{nullptr};
+    int parent_link{-1};                 ///< link before the first joint
+    int child_link{-1};                  ///< link after the last joint (its own body)
+    Eigen::Matrix3d frame{Eigen::Matrix3d::Identity()};  ///< first joint's origin rotation in the parent link
+    std::array<Eigen::Vector3d, 3> axis;  ///< the joints' axes in `frame` at q = 0
+    std::array<int, 3> dof{{-1, -1, -1}};
+    Eigen::Vector3d q{Eigen::Vector3d::Zero()};   ///< joint angles, as of the last readout [rad]
+    Eigen::Vector3d dq{Eigen::Vector3d::Zero()};  ///< joint rates [rad/s]
+  };
+  std::vector<BallJoint> balls;
+  std::vector<int> dof_ball;       ///< per movable joint: its BallJoint, or -1
+  std::vector<int> dof_ball_axis;  ///< ... and which of its three joints it is
 
   struct Sensor {
     dJointID joint{nullptr};
@@ -142,14 +162,17 @@ struct OdeWorld {
     int parent_link{-1};
     Eigen::Isometry3d origin{Eigen::Isometry3d::Identity()};  ///< first joint's origin in the parent
     Eigen::Vector3d axis{Eigen::Vector3d::UnitX()};
-    dJointID joint{nullptr};
+    dJointID joint{nullptr};  ///< universal joint whose first angle poses it, or null
+    int ball{-1};             ///< else the BallJoint ...
+    int ball_axis{0};         ///< ... and which of its angles
   };
   std::map<int, MidLink> mid_links;
 
   Eigen::Isometry3d linkPose(int link) const {
     const auto mid = mid_links.find(link);
     if (mid != mid_links.end()) {
-      const double q = dJointGetUniversalAngle1(mid->second.joint);
+      const double q = mid->second.joint ? dJointGetUniversalAngle1(mid->second.joint)
+                                         : balls[static_cast<std::size_t>(mid->second.ball)].q[mid->second.ball_axis];
       return linkPose(mid->second.parent_link) * mid->second.origin *
              Eigen::Isometry3d(Eigen::AngleAxisd(q, mid->second.axis));
     }
@@ -168,6 +191,23 @@ void buildEnvironment(OdeWorld& world, const scenario::Scenario& scenario, const
 /// start pose; returns the initial posture q0 [rad]. Throws ConfigError on inconsistent frames.
 Eigen::VectorXd buildRobot(OdeWorld& world, const RobotModel& model, const SimConfig& config,
                            const scenario::Scenario& scenario);
+
+/// Per joint index: the ball joint (0, 1, 2: its first, middle, last joint) that the joint belongs
+/// to, from chains of three revolute joints whose axes are mutually perpendicular and meet at one
+/// point, with massless-offset middle links (each middle link's COM on the first axis). -1: none.
+std::vector<int> findBallJoints(const RobotModel& model);
+
+/// Creates the ball joint and its motor for the chain ending at `last_joint` (the bodies exist, at
+/// q = 0); registers its dofs and middle links.
+void createBallJoint(OdeWorld& world, const RobotModel& model, int last_joint,
+                     const Eigen::Isometry3d& world_from_root, const std::vector<Eigen::Isometry3d>& fk_zero);
+
+/// Joint angles and rates of every ball joint from its bodies (before any link pose is read).
+void readBallJoints(OdeWorld& world);
+
+/// Sets each ball joint's motor axes (the reciprocal basis of its joint axes) and velocity
+/// targets (gain x error, within the joints' speeds) and force limits (the joints' efforts).
+void commandBallJoints(OdeWorld& world, const SimConfig& config, const Eigen::VectorXd& q_ref);
 
 /// Adds this step's contact joints: every sole point against the environment, free objects
 /// against everything else. Counts the touching sole points per sensor.

@@ -1,5 +1,5 @@
-// The robot in the ODE world: bodies (fixed-joint subtrees merged at their COM), hinges and
-// universal joints with servo motors, force-sensor joints with the leg compliance, sole points.
+// The robot in the ODE world: bodies (fixed-joint subtrees merged at their COM), hinges,
+// universal and ball joints with servo motors, force-sensor joints with the leg compliance, sole points.
 #include "ode_world.hpp"
 
 #include <algorithm>
@@ -53,6 +53,9 @@ Eigen::VectorXd buildRobot(OdeWorld& world, const RobotModel& model, const SimCo
   // Revolute pairs that meet at one point at right angles, through a link whose COM is that point
   // (hip roll-pitch, ankle pitch-roll): one ODE universal joint instead of two hinges and a body,
   // 6 constraint rows fewer; the middle link's mass moves with the parent (it sits on both axes).
+  // Spherical joint triples (the hips) first; their joints are not paired into universal joints.
+  const std::vector<int> ball_role =
+      config.ball_joints ? findBallJoints(model) : std::vector<int>(joints.size(), -1);
   std::map<int, int> universal_second;  // second joint -> first joint
   if (config.universal_joints) {
     std::vector<int> children(links.size(), 0);
@@ -65,6 +68,7 @@ Eigen::VectorXd buildRobot(OdeWorld& world, const RobotModel& model, const SimCo
       if (children[mid] != 1 || !second.origin.isApprox(Eigen::Isometry3d::Identity(), 1e-12)) continue;
       if (std::abs(joints[a].axis.dot(second.axis)) > 1e-9 || links[mid].com.norm() > 1e-6) continue;
       if (universal_second.count(a)) continue;  // a chain of three: pair only the first two
+      if (ball_role[a] >= 0 || ball_role[b] >= 0) continue;
       universal_second[static_cast<int>(b)] = a;
     }
   }
@@ -75,7 +79,7 @@ Eigen::VectorXd buildRobot(OdeWorld& world, const RobotModel& model, const SimCo
   world.link_in_group.assign(links.size(), Eigen::Isometry3d::Identity());
   for (std::size_t i = 0; i < links.size(); ++i) {
     const int j = links[i].parent_joint;
-    if (j >= 0 && universal_first.count(j)) {
+    if (j >= 0 && (universal_first.count(j) || ball_role[j] == 0 || ball_role[j] == 1)) {
       // Middle link of a universal joint: rides with its parent's body (at q = 0 orientation).
       const int parent = joints[j].parent_link;
       world.link_group[i] = world.link_group[parent];
@@ -152,6 +156,9 @@ Eigen::VectorXd buildRobot(OdeWorld& world, const RobotModel& model, const SimCo
   }
   world.dof_joints.assign(dofs, nullptr);
   world.dof_kind.assign(dofs, OdeWorld::DofKind::kHinge);
+  world.dof_ball.assign(dofs, -1);
+  world.dof_ball_axis.assign(dofs, 0);
+  world.balls.clear();
   world.dof_lower.assign(dofs, 0.0);
   world.dof_upper.assign(dofs, 0.0);
   world.dof_effort.assign(dofs, 0.0);
@@ -164,6 +171,11 @@ Eigen::VectorXd buildRobot(OdeWorld& world, const RobotModel& model, const SimCo
     const bool movable = joint.type != JointInfo::Type::kFixed;
     const auto sensor = sensor_of_joint.find(static_cast<int>(j));
     if (!movable && sensor == sensor_of_joint.end()) continue;
+    if (ball_role[j] == 0 || ball_role[j] == 1) continue;  // created with the triple's last joint
+    if (ball_role[j] == 2) {
+      createBallJoint(world, model, static_cast<int>(j), world_from_root, fk_zero);
+      continue;
+    }
     if (universal_first.count(static_cast<int>(j))) continue;  // created with its second joint
     const auto universal = universal_second.find(static_cast<int>(j));
     if (universal != universal_second.end()) {

@@ -138,7 +138,7 @@ void loadSimConfig(const std::string& path, SimConfig& config) {
   const YAML::Node root = loadFile(path);
   r.expectKeys(root, "", {"time_step", "solver", "iterations", "over_relaxation",
                           "contact_surface_layer", "contact_reduction", "gravity", "joint_erp", "joint_cfm", "servo_gain",
-                          "universal_joints",
+                          "ball_joints", "universal_joints",
                           "start_clearance", "fall_waist_height", "fall_tilt", "gyro_noise", "accel_noise",
                           "force_noise", "seed", "cameras_enabled", "camera_latency", "cameras"});
   SimConfig c = config;
@@ -152,6 +152,7 @@ void loadSimConfig(const std::string& path, SimConfig& config) {
   r.read(root, "joint_erp", "", c.joint_erp);
   r.read(root, "joint_cfm", "", c.joint_cfm);
   r.read(root, "servo_gain", "", c.servo_gain);
+  r.read(root, "ball_joints", "", c.ball_joints);
   r.read(root, "universal_joints", "", c.universal_joints);
   r.read(root, "start_clearance", "", c.start_clearance);
   r.read(root, "fall_waist_height", "", c.fall_waist_height);

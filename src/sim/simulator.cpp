@@ -161,8 +161,11 @@ void Simulator::step() {
       case World::DofKind::kUniversal2:
         dJointSetUniversalParam(w.dof_joints[k], dParamVel2, velocity);
         break;
+      case World::DofKind::kBall:
+        break;  // all three joints at once, below
     }
   }
+  commandBallJoints(w, config_, q_ref_);
 
   generateContacts(w, config_);
 
@@ -194,6 +197,7 @@ void Simulator::readSensors() {
   state_.time = time_;
   state_.q.resize(dofs);
   state_.dq.resize(dofs);
+  readBallJoints(w);  // before any link pose: the hips' middle links are posed from these angles
   for (std::size_t k = 0; k < dofs; ++k) {
     switch (w.dof_kind[k]) {
       case World::DofKind::kHinge:
@@ -212,6 +216,12 @@ void Simulator::readSensors() {
         state_.q[k] = dJointGetUniversalAngle2(w.dof_joints[k]);
         state_.dq[k] = dJointGetUniversalAngle2Rate(w.dof_joints[k]);
         break;
+      case World::DofKind::kBall: {
+        const World::BallJoint& ball = w.balls[static_cast<std::size_t>(w.dof_ball[k])];
+        state_.q[k] = ball.q[w.dof_ball_axis[k]];
+        state_.dq[k] = ball.dq[w.dof_ball_axis[k]];
+        break;
+      }
     }
   }
 

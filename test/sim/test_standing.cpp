@@ -8,6 +8,7 @@
 #include <cmath>
 #include <map>
 #include <numeric>
+#include <utility>
 #include <vector>
 
 namespace safe_locomotion::sim {
@@ -18,6 +19,7 @@ struct StandingCase {
   std::string solver;
   int grid;
   bool universal_joints;
+  bool ball_joints;
   int iterations;  // quickstep iterations; 0: the default
 };
 
@@ -32,6 +34,7 @@ TEST_P(Standing, WeightOnSensorsAndNoDrift) {
   config.robot.sole.grid_x = c.grid;
   config.robot.sole.grid_y = c.grid;
   config.universal_joints = c.universal_joints;
+  config.ball_joints = c.ball_joints;
   if (c.iterations > 0) config.iterations = c.iterations;
   Simulator sim(RobotModel::fromFile(test::kUrdfPath), config, test::flatScenario());
   const double weight = sim.robotMass() * config.gravity;
@@ -62,29 +65,40 @@ TEST_P(Standing, WeightOnSensorsAndNoDrift) {
   EXPECT_EQ(sim.soleContactCount()[1], c.grid * c.grid) << c.name;
   // The servos hold the posture.
   EXPECT_LT((state.q - sim.jointReferences()).cwiseAbs().maxCoeff(), 2e-3) << c.name << " joint error [rad]";
-  // The IMU reads gravity as the specific force.
-  EXPECT_NEAR(state.imu.linear_acceleration.norm(), config.gravity, 0.05) << c.name;
+  // The IMU reads gravity as the specific force (over 0.1 s: single steps carry the solver's
+  // jitter, ~0.1 m/s^2).
+  double specific_force = 0.0;
+  for (int i = 0; i < 100; ++i) {
+    sim.step();
+    specific_force += sim.state().imu.linear_acceleration.norm() / 100.0;
+  }
+  EXPECT_NEAR(specific_force, config.gravity, 0.05) << c.name;
 }
 
 INSTANTIATE_TEST_SUITE_P(Solvers, Standing,
-                         ::testing::Values(StandingCase{"quickstep_3x3", "quickstep", 3, true, 0},
-                                           StandingCase{"quickstep_2x2", "quickstep", 2, true, 0},
-                                           StandingCase{"quickstep_3x3_15_iterations", "quickstep", 3, true, 15},
+                         ::testing::Values(StandingCase{"quickstep_3x3", "quickstep", 3, true, true, 0},
+                                           StandingCase{"quickstep_2x2", "quickstep", 2, true, true, 0},
+                                           // The cheapest iterations that keep these figures, with
+                                           // ball hips and with hinge + universal hips.
+                                           StandingCase{"quickstep_3x3_17_iterations", "quickstep", 3, true, true, 17},
+                                           StandingCase{"quickstep_3x3_no_ball_15_iterations", "quickstep", 3, true, false, 15},
                                            // Two hinges per hip and ankle: 24 more joint rows in
                                            // 6-joint chains, which quickstep needs 50 iterations for.
-                                           StandingCase{"quickstep_3x3_hinges_only", "quickstep", 3, false, 50},
-                                           StandingCase{"worldstep_3x3", "world", 3, true, 0}),
+                                           StandingCase{"quickstep_3x3_hinges_only", "quickstep", 3, false, false, 50},
+                                           StandingCase{"worldstep_3x3", "world", 3, true, true, 0}),
                          [](const auto& info) { return std::string(info.param.name); });
 
 // Every link's simulated pose equals forward kinematics of the measured joint angles from the
 // simulated root pose: joint signs, axes, universal-joint pairs and body placement agree with the
 // URDF. The robot hangs in the rig so only the foot's weight loads the leg springs (< 0.5 mm).
 TEST(Kinematics, SimulatedLinksMatchForwardKinematics) {
-  for (const bool universal : {true, false}) {
+  // Ball hips + universal ankles (the default), universal hips and ankles, hinges only.
+  for (const auto& [ball, universal] : {std::pair{true, true}, std::pair{false, true}, std::pair{false, false}}) {
     SimConfig config = test::quietConfig();
     config.universal_joints = universal;
+    config.ball_joints = ball;
     // Hinges only: the 6-hinge leg chains agree with forward kinematics within 1 mrad from 50
-    // quickstep iterations on (the default universal joints need no more than the default).
+    // quickstep iterations on (the merged joints need no more than the default).
     if (!universal) config.iterations = 50;
     config.start_clearance = 0.3;
     Simulator sim(RobotModel::fromFile(test::kUrdfPath), config, test::flatScenario());
@@ -97,7 +111,7 @@ TEST(Kinematics, SimulatedLinksMatchForwardKinematics) {
     sim.run(1.0);
     const RobotModel& model = sim.model();
     for (const auto& [joint, q] : pose) {
-      EXPECT_NEAR(sim.state().q[model.dofIndex(joint)], q, 1e-3) << joint << " universal=" << universal;
+      EXPECT_NEAR(sim.state().q[model.dofIndex(joint)], q, 1e-3) << joint << " ball=" << ball << " universal=" << universal;
     }
     const std::vector<Eigen::Isometry3d> fk = model.forwardKinematics(sim.state().q);
     const Eigen::Isometry3d root = sim.linkPose("base_link");
@@ -105,9 +119,9 @@ TEST(Kinematics, SimulatedLinksMatchForwardKinematics) {
     for (std::size_t i = 0; i < fk.size(); ++i) {
       const Eigen::Isometry3d expected = root * fk[i];
       EXPECT_LT((simulated[i].translation() - expected.translation()).norm(), 1e-3)
-          << model.links()[i].name << " universal=" << universal;
+          << model.links()[i].name << " ball=" << ball << " universal=" << universal;
       EXPECT_LT(Eigen::AngleAxisd(simulated[i].linear().transpose() * expected.linear()).angle(), 1e-3)
-          << model.links()[i].name << " universal=" << universal;
+          << model.links()[i].name << " ball=" << ball << " universal=" << universal;
     }
   }
 }
