@@ -133,20 +133,22 @@ int main(int argc, char** argv) {
     int grid;
     bool reduction;
     bool universal_joints;
+    bool ball_joints;
   };
   const Variant variants[] = {
-      {"before", "quickstep", 50, 1.3, 3, false, true},
+      {"before", "quickstep", 50, 1.3, 3, false, true, false},
       {"default", config.solver.c_str(), config.iterations, config.over_relaxation, config.robot.sole.grid_x,
-       config.contact_reduction, config.universal_joints},
-      {"50it_reduced", "quickstep", 50, 1.3, 3, true, true},
-      {"20it_no_reduction", "quickstep", 20, 1.3, 3, false, true},
-      {"20it_grid2x2", "quickstep", 20, 1.3, 2, false, true},
-      {"20it_w1.0", "quickstep", 20, 1.0, 3, true, true},
-      {"20it_w1.6", "quickstep", 20, 1.6, 3, true, true},
-      {"20it_hinges_only", "quickstep", 20, 1.3, 3, true, false},
-      {"15it", "quickstep", 15, 1.3, 3, true, true},
-      {"10it", "quickstep", 10, 1.3, 3, true, true},
-      {"worldstep", "world", 20, 1.3, 3, true, true}};
+       config.contact_reduction, config.universal_joints, config.ball_joints},
+      {"20it_no_ball", "quickstep", 20, 1.3, 3, true, true, false},
+      {"50it_reduced", "quickstep", 50, 1.3, 3, true, true, true},
+      {"20it_no_reduction", "quickstep", 20, 1.3, 3, false, true, true},
+      {"20it_grid2x2", "quickstep", 20, 1.3, 2, false, true, true},
+      {"20it_w1.0", "quickstep", 20, 1.0, 3, true, true, true},
+      {"20it_w1.6", "quickstep", 20, 1.6, 3, true, true, true},
+      {"20it_hinges_only", "quickstep", 20, 1.3, 3, true, false, false},
+      {"15it", "quickstep", 15, 1.3, 3, true, true, true},
+      {"10it", "quickstep", 10, 1.3, 3, true, true, true},
+      {"worldstep", "world", 20, 1.3, 3, true, true, true}};
   PhysicsRun before;
   PhysicsRun baseline;
   for (const Variant& v : variants) {
@@ -157,14 +159,15 @@ int main(int argc, char** argv) {
     c.robot.sole.grid_x = c.robot.sole.grid_y = v.grid;
     c.contact_reduction = v.reduction;
     c.universal_joints = v.universal_joints;
+    c.ball_joints = v.ball_joints;
     const PhysicsRun run = standPhysics(model, c, scene, sim_seconds);
     if (&v == &variants[0]) before = run;
     if (&v == &variants[1]) baseline = run;
-    std::printf("# physics %-18s solver=%-9s it=%-3d w=%.1f grid=%dx%d reduction=%d universal=%d "
+    std::printf("# physics %-18s solver=%-9s it=%-3d w=%.1f grid=%dx%d reduction=%d universal=%d ball=%d "
                 "cpu_us_per_step=%6.1f speedup_vs_before=%5.2f rtf_cpu=%6.2f rtf_wall=%6.2f weight_error=%.3f%% "
                 "fallen=%d\n",
                 v.name, v.solver, v.iterations, v.w, v.grid, v.grid, v.reduction, v.universal_joints,
-                run.us_per_step, before.us_per_step / run.us_per_step, run.rtf_cpu, run.rtf,
+                v.ball_joints, run.us_per_step, before.us_per_step / run.us_per_step, run.rtf_cpu, run.rtf,
                 100 * run.weight_error, run.fallen);
   }
 
@@ -173,6 +176,7 @@ int main(int argc, char** argv) {
   sim::SimConfig before_config = config;
   before_config.iterations = 50;
   before_config.contact_reduction = false;
+  before_config.ball_joints = false;
   before_config.camera_latency = 0.0;
   sim::SimConfig sync_config = config;
   sync_config.camera_latency = 0.0;

@@ -11,8 +11,10 @@ gravity: 9.80665                # [m/s^2]
 joint_erp: 0.2                  # error reduction of the robot's joints [-]
 joint_cfm: 1.0e-9               # constraint force mixing of the robot's joints (rigid) [-]
 servo_gain: 300.0               # position servo: commanded joint velocity = gain * error [1/s]
-universal_joints: true          # hip roll+pitch and ankle pitch+roll (axes meet at right angles) as one
-                                # ODE universal joint each: 24 constraint rows and 4 bodies fewer
+ball_joints: true               # hip yaw+roll+pitch (perpendicular axes through one point) as one ODE ball
+                                # joint with a 3-axis motor each: 12 constraint rows and 2 bodies fewer
+universal_joints: true          # the ankles' pitch+roll (axes meet at right angles) as one ODE universal
+                                # joint each (and the hips' roll+pitch when ball_joints is off)
 start_clearance: 0.0005         # soles start this far above the floor [m]
 fall_waist_height: 0.45         # fallen when the waist is lower than this above the floor [m]
 fall_tilt: 0.7854               # fallen when the waist tilts more than this [rad]
