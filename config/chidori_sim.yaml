@@ -12,7 +12,7 @@ joint_erp: 0.2                  # error reduction of the robot's joints [-]
 joint_cfm: 1.0e-9               # constraint force mixing of the robot's joints (rigid) [-]
 servo_gain: 300.0               # position servo: commanded joint velocity = gain * error [1/s]
 ball_joints: true               # hip yaw+roll+pitch (perpendicular axes through one point) as one ODE ball
-                                # joint with a 3-axis motor each: 12 constraint rows and 2 bodies fewer
+                                # joint with a 3-axis motor (both hips: 12 constraint rows and 2 bodies fewer)
 universal_joints: true          # the ankles' pitch+roll (axes meet at right angles) as one ODE universal
                                 # joint each (and the hips' roll+pitch when ball_joints is off)
 start_clearance: 0.0005         # soles start this far above the floor [m]

@@ -91,7 +91,7 @@ struct SimConfig {
   /// CoP range, fewer constraint rows. Partial contacts (edges, steps) use every point.
   bool contact_reduction{true};
   /// simulate three revolute joints with perpendicular axes through one point (the hips) as one
-  /// ODE ball joint with a 3-axis motor: 12 constraint rows and 2 bodies fewer
+  /// ODE ball joint with a 3-axis motor (both hips: 12 constraint rows and 2 bodies fewer)
   bool ball_joints{true};
   bool universal_joints{true};         ///< simulate intersecting perpendicular joint pairs as one universal joint
   double start_clearance{0.0005};      ///< soles start this far above the floor [m]
