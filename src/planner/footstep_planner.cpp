@@ -209,7 +209,8 @@ PlanResult FootstepPlanner::plan(const terrain::TerrainMap& map, const terrain::
   if (parameters_.heuristic == HeuristicMode::kDijkstra) {
     const Clock::time_point t = Clock::now();
     // At most half of the request's time for the coarse-lattice Dijkstra (cut short it stays admissible).
-    dijkstra_.build(graph, goal, 0.5 * time_limit - seconds(Clock::now() - start_time));
+    dijkstra_.build(graph, goal, {request.start_left, request.start_right},
+                    0.5 * time_limit - seconds(Clock::now() - start_time));
     stats.time_heuristic = seconds(Clock::now() - t);
   }
 
@@ -218,6 +219,7 @@ PlanResult FootstepPlanner::plan(const terrain::TerrainMap& map, const terrain::
   node_index_.clear();
   const auto heap_less = [](const OpenEntry& a, const OpenEntry& b) { return a.f > b.f || (a.f == b.f && a.g < b.g); };
   const double epsilon = parameters_.heuristic_weight;
+  const bool refine_lattice = parameters_.heuristic == HeuristicMode::kDijkstra && parameters_.lattice_resolution > 0.0;
   start_feet_[0] = request.start_left;
   start_feet_[1] = request.start_right;
   const FootPose2D* start_feet = start_feet_;
@@ -244,6 +246,19 @@ PlanResult FootstepPlanner::plan(const terrain::TerrainMap& map, const terrain::
     open_.pop_back();
     Node& top = nodes_[entry.node];
     if (top.closed || entry.g > static_cast<float>(top.g)) continue;  // stale entry
+    if (refine_lattice && !top.root && !top.goal && !dijkstra_.latticeSettled(top.state)) {
+      // Its h is the lattice search's frontier bound only: extend that search past this f, then
+      // expand the node only if its exact h keeps it first (else it goes back with that h).
+      dijkstra_.extendTo(graph, static_cast<float>(entry.f), 0.5 * time_limit - seconds(Clock::now() - start_time));
+      const FootPose2D other = poseOf(nodes_[top.parent]);
+      const double h = heuristic(top, poseOf(top), other, goal);
+      if (h > top.h + 1e-6) {
+        top.h = static_cast<float>(h);
+        open_.push_back({top.g + epsilon * h, static_cast<float>(top.g), entry.node});
+        std::push_heap(open_.begin(), open_.end(), heap_less);
+        continue;
+      }
+    }
     if (top.goal) {
       found = true;
       goal_node = entry.node;

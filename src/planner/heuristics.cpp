@@ -18,8 +18,18 @@ constexpr int kHeadingsPerGroup = 1;
 /// Most nodes of the lattice Dijkstra (4 bytes each, plus its queue): the 8 m x 8 m map at 0.02 m
 /// with 36 headings has 11.5 M.
 constexpr std::size_t kMaxLatticeNodes = std::size_t{1} << 24;
+/// How far past the plan's cost the lattice search settles nodes [-]: the forward search then sees
+/// exact values on every plan within two steps of the best, and only lower bounds beyond.
+constexpr float kStopMargin = 0.5f;
 
 int floorDiv(int a, int b) { return a >= 0 ? a / b : -((-a + b - 1) / b); }
+
+bool sameFeet(const std::array<FootPose2D, 2>& a, const std::array<FootPose2D, 2>& b) {
+  for (std::size_t i = 0; i < 2; ++i) {
+    if (a[i].x != b[i].x || a[i].y != b[i].y || a[i].yaw != b[i].yaw) return false;
+  }
+  return true;
+}
 
 bool sameGoal(const GoalStance& a, const GoalStance& b) {
   for (int i = 0; i < 2; ++i) {
@@ -177,31 +187,12 @@ void DijkstraHeuristic::seedLattice(FootstepGraph& graph, const GoalStance& goal
   // H(n) = least over the coarse successors n' of landing(n') + H(n'); at a node holding a pose near
   // its leg's goal foot, the closing step onto the other goal foot also ends the plan.
   const std::size_t cells = static_cast<std::size_t>(lsize_x_) * static_cast<std::size_t>(lsize_y_);
-  lattice_clamp_ = kInf;
   lattice_to_go_.assign(cells * static_cast<std::size_t>(group_count_) * 2, kInf);
-  // Dial's buckets of width 1: every landing costs >= 1, so a node's bucket is final when reached.
-  float longest = 1.0f;
-  for (const float landing : cell_landing_) {
-    if (!std::isinf(landing)) longest = std::max(longest, landing);
-  }
+  lattice_done_.assign(lattice_to_go_.size(), false);
+  heap_.clear();
+  frontier_ = 0.0f;
   const terrain::TerrainMap& map = *graph.map();
   const PlannerParameters& p = graph.parameters();
-  float seed_max = 1.0f;
-  for (Leg leg : {Leg::kLeft, Leg::kRight}) {
-    const LatticeState& target = goal.snapped[static_cast<std::size_t>(otherLeg(leg))];
-    if (!goal.on_map[0] || !goal.on_map[1]) continue;
-    const Foothold& f = graph.foothold(target.ix, target.iy, target.heading);
-    if (f.valid()) seed_max = std::max(seed_max, static_cast<float>(stepCost(p.safety_weight, f.safety_cost)));
-  }
-  buckets_.assign(static_cast<std::size_t>(std::ceil(std::max(longest, seed_max))) + 2, {});
-  bucket_ = 0;
-  queued_ = 0;
-  lattice_done_.assign(lattice_to_go_.size(), false);
-  const auto push = [&](std::size_t node, float value) {
-    lattice_to_go_[node] = value;
-    buckets_[static_cast<std::size_t>(value) % buckets_.size()].push_back(static_cast<std::uint32_t>(node));
-    ++queued_;
-  };
   const int radius = static_cast<int>(std::ceil(p.goal_position_tolerance / map.resolution()));
   const int turns = static_cast<int>(std::ceil(p.goal_yaw_tolerance / (2.0 * M_PI / p.heading_count)));
   for (Leg leg : {Leg::kLeft, Leg::kRight}) {
@@ -217,11 +208,64 @@ void DijkstraHeuristic::seedLattice(FootstepGraph& graph, const GoalStance& goal
           const LatticeState t{s.ix + dx, s.iy + dy, ((s.heading + dh) % p.heading_count + p.heading_count) % p.heading_count, leg};
           if (!map.contains(t.ix, t.iy) || !graph.nearGoal(goal, graph.pose(t), leg)) continue;
           const std::size_t node = latticeNode(t.ix / lm_, t.iy / lm_, t.heading / heading_group_, leg);
-          if (close_cost < lattice_to_go_[node]) push(node, close_cost);
+          if (close_cost < lattice_to_go_[node]) lattice_to_go_[node] = close_cost;
         }
       }
     }
   }
+  rebuildHeap();
+}
+
+void DijkstraHeuristic::rebuildHeap() {
+  // Every node with a tentative value and not settled yet, keyed by H + the bound from the start.
+  const std::size_t cells = static_cast<std::size_t>(lsize_x_) * static_cast<std::size_t>(lsize_y_);
+  heap_.clear();
+  for (std::size_t node = 0; node < lattice_to_go_.size(); ++node) {
+    if (lattice_done_[node] || std::isinf(lattice_to_go_[node])) continue;
+    const float key = lattice_to_go_[node] + cell_start_[node % cells];
+    if (!std::isinf(key)) heap_.push_back({key, static_cast<std::uint32_t>(node)});
+  }
+  std::make_heap(heap_.begin(), heap_.end(), std::greater<>());
+}
+
+void DijkstraHeuristic::boundFromStart(FootstepGraph& graph, const std::array<FootPose2D, 2>& start) {
+  // hs(cell): a lower bound of the cost of the landings from the start feet up to one in the cell.
+  // The level Dijkstra seeded at the start feet counts a chain's landings from the seed's on and
+  // without the last one's; adding the last landing and taking off the dearest seed's gives a
+  // bound that is consistent along the lattice's steps (each a hop <= R1 between levels).
+  const Eigen::Vector2d feet[2] = {{start[0].x, start[0].y}, {start[1].x, start[1].y}};
+  std::vector<float> from_start;
+  solve(one_step_reach_, feet, 2, 1.0f, &from_start);
+  float seed_landing = 1.0f;
+  const std::size_t coarse = static_cast<std::size_t>(size_x_) * static_cast<std::size_t>(size_y_);
+  for (std::size_t c = 0; c < coarse; ++c) {
+    for (int level = 0; level < level_count_[c]; ++level) {
+      const std::size_t node = c * kLevels + static_cast<std::size_t>(level);
+      if (from_start[node] == 0.0f) seed_landing = std::max(seed_landing, 1.0f + level_cost_[node]);
+    }
+  }
+  cell_start_.assign(static_cast<std::size_t>(lsize_x_) * static_cast<std::size_t>(lsize_y_), kInf);
+  for (int iy = 0; iy < fine_y_; ++iy) {
+    for (int ix = 0; ix < fine_x_; ++ix) {
+      const std::uint8_t level = fine_level_[static_cast<std::size_t>(iy) * fine_x_ + ix];
+      if (level == 255) continue;
+      const std::size_t node = (static_cast<std::size_t>(iy / m_) * size_x_ + ix / m_) * kLevels + level;
+      if (std::isinf(from_start[node])) continue;
+      const float bound = std::max(0.0f, from_start[node] + 1.0f + level_cost_[node] - seed_landing);
+      float& cell = cell_start_[static_cast<std::size_t>(iy / lm_) * lsize_x_ + ix / lm_];
+      cell = std::min(cell, bound);
+    }
+  }
+  // The start feet's own lattice nodes: once one is settled, the search knows the plan's cost.
+  for (Leg leg : {Leg::kLeft, Leg::kRight}) {
+    LatticeState state;
+    const bool on = graph.snap(start[static_cast<std::size_t>(leg)], leg, &state);
+    root_nodes_[static_cast<std::size_t>(leg)] =
+        on ? latticeNode(state.ix / lm_, state.iy / lm_, state.heading / heading_group_, leg) : kNoNode;
+  }
+  stop_key_ = kInf;
+  have_start_ = true;
+  last_start_ = start;
 }
 
 bool DijkstraHeuristic::groupUsable(FootstepGraph& graph, std::size_t cell, int group) {
@@ -247,78 +291,87 @@ bool DijkstraHeuristic::groupUsable(FootstepGraph& graph, std::size_t cell, int 
 }
 
 bool DijkstraHeuristic::runLattice(FootstepGraph& graph, double time_budget) {
+  // A* backwards from the goal towards the start feet, keyed by H + hs (consistent), so every node
+  // it settles has its exact H. It stops once the frontier's key exceeds the plan's cost (the start
+  // nodes' H) by kStopMargin: the nodes of every plan within that margin of the best are settled,
+  // and any other node n has H(n) >= frontier - hs(n), a lower bound that keeps A* optimal.
   const auto started = std::chrono::steady_clock::now();
-  const std::size_t ring = buckets_.size();
   const std::size_t cells = static_cast<std::size_t>(lsize_x_) * static_cast<std::size_t>(lsize_y_);
   float* const to_go = lattice_to_go_.data();  // not reloaded after every push
+  const float* const from_start = cell_start_.data();
   const int width = lsize_x_, height = lsize_y_;
   std::size_t pops = 0;
-  while (queued_ > 0) {
-    std::vector<std::uint32_t>& bucket = buckets_[bucket_ % ring];
-    // Entries pushed while this bucket is processed land in later buckets (landings cost >= 1), and
-    // an entry holds only the node: its value is read back (a stale entry finds its node done or
-    // its value in a later bucket).
-    while (!bucket.empty()) {
-      const std::uint32_t node = bucket.back();
-      bucket.pop_back();
-      --queued_;
-      const float value = lattice_to_go_[node];
-      if (lattice_done_[node] || static_cast<std::size_t>(value) != bucket_) continue;  // stale
-      if ((++pops & 4095u) == 0 &&
-          std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count() > time_budget) {
-        // Every node not settled yet has H >= this bucket's floor: clamping there keeps h a
-        // consistent lower bound. The entry goes back, so a later call resumes exactly here.
-        bucket.push_back(node);
-        ++queued_;
-        lattice_clamp_ = static_cast<float>(bucket_);
-        return false;
-      }
-      const std::size_t c = node % cells;
-      const std::size_t plane = node / cells;
-      const Leg leg = static_cast<Leg>(plane & 1u);
-      const int group = static_cast<int>(plane >> 1);
-      lattice_done_[node] = true;
-      const float through = cell_landing_[c] + value;  // a step landing on this node, then its H
-      if (std::isinf(through) || !groupUsable(graph, c, group)) continue;  // no usable sole to land on
-      std::vector<std::uint32_t>& target = buckets_[static_cast<std::size_t>(through) % ring];
-      const int cx = static_cast<int>(c % static_cast<std::size_t>(width));
-      const int cy = static_cast<int>(c / static_cast<std::size_t>(width));
-      // Away from the border every predecessor is on the lattice: no bounds checks.
-      const bool interior = cx >= coarse_reach_ && cy >= coarse_reach_ && cx < width - coarse_reach_ &&
-                            cy < height - coarse_reach_;
-      std::size_t pushed = 0;
-      for (const CoarseStep& step :
-           coarse_predecessors_[static_cast<std::size_t>(group) * 2 + static_cast<std::size_t>(leg)]) {
-        if (!interior) {
-          const int px = cx - step.dx, py = cy - step.dy;
-          if (px < 0 || py < 0 || px >= width || py >= height) continue;
-        }
-        const std::size_t from = static_cast<std::size_t>(static_cast<std::int64_t>(node) + step.node_delta);
-        if (through < to_go[from]) {
-          to_go[from] = through;
-          target.push_back(static_cast<std::uint32_t>(from));
-          ++pushed;
-        }
-      }
-      queued_ += pushed;
+  while (!heap_.empty()) {
+    const auto [key, node] = heap_.front();
+    if (key > stop_key_) {
+      frontier_ = key;
+      return true;
     }
-    ++bucket_;
+    if ((++pops & 4095u) == 0 &&
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count() > time_budget) {
+      frontier_ = key;  // every node not settled yet has H + hs >= key: still a lower bound
+      return false;
+    }
+    std::pop_heap(heap_.begin(), heap_.end(), std::greater<>());
+    heap_.pop_back();
+    if (lattice_done_[node]) continue;  // stale entry
+    lattice_done_[node] = true;
+    const float value = to_go[node];
+    if (node == root_nodes_[0] || node == root_nodes_[1]) stop_key_ = std::min(stop_key_, value + kStopMargin);
+    const std::size_t c = node % cells;
+    const std::size_t plane = node / cells;
+    const Leg leg = static_cast<Leg>(plane & 1u);
+    const int group = static_cast<int>(plane >> 1);
+    const float through = cell_landing_[c] + value;  // a step landing on this node, then its H
+    if (std::isinf(through) || !groupUsable(graph, c, group)) continue;  // no usable sole to land on
+    const int cx = static_cast<int>(c % static_cast<std::size_t>(width));
+    const int cy = static_cast<int>(c / static_cast<std::size_t>(width));
+    // Away from the border every predecessor is on the lattice: no bounds checks.
+    const bool interior = cx >= coarse_reach_ && cy >= coarse_reach_ && cx < width - coarse_reach_ &&
+                          cy < height - coarse_reach_;
+    for (const CoarseStep& step :
+         coarse_predecessors_[static_cast<std::size_t>(group) * 2 + static_cast<std::size_t>(leg)]) {
+      if (!interior) {
+        const int px = cx - step.dx, py = cy - step.dy;
+        if (px < 0 || py < 0 || px >= width || py >= height) continue;
+      }
+      const std::size_t from = static_cast<std::size_t>(static_cast<std::int64_t>(node) + step.node_delta);
+      if (through < to_go[from]) {
+        to_go[from] = through;
+        const float start_bound = from_start[static_cast<std::size_t>(static_cast<std::int64_t>(c) - step.dy * width - step.dx)];
+        if (std::isinf(start_bound)) continue;  // the start cannot reach it: never needed
+        heap_.push_back({through + start_bound, static_cast<std::uint32_t>(from)});
+        std::push_heap(heap_.begin(), heap_.end(), std::greater<>());
+      }
+    }
   }
-  lattice_clamp_ = kInf;
-  // Done: give the queue's memory back (it peaks at a few entries per node).
-  std::vector<std::vector<std::uint32_t>>().swap(buckets_);
-  std::vector<bool>().swap(lattice_done_);
+  frontier_ = kInf;  // every node that can reach the goal and be reached from the start is settled
   return true;
 }
 
-void DijkstraHeuristic::build(FootstepGraph& graph, const GoalStance& goal, double lattice_time_budget) {
+void DijkstraHeuristic::extendTo(FootstepGraph& graph, float key, double time_budget) {
+  if (lattice_to_go_.empty() || heap_.empty() || key + kStopMargin <= stop_key_) return;
+  stop_key_ = key + kStopMargin;
+  lattice_complete_ = runLattice(graph, time_budget);
+}
+
+void DijkstraHeuristic::build(FootstepGraph& graph, const GoalStance& goal, const std::array<FootPose2D, 2>& start,
+                              double lattice_time_budget) {
   const auto started = std::chrono::steady_clock::now();
   const bool fresh_levels = levels_graph_ != &graph || levels_stamp_ != graph.terrainStamp();
   if (fresh_levels) buildLevels(graph);
   lattice_time_budget -= std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+  const bool lattice = graph.parameters().lattice_resolution > 0.0;
   reused_ = !fresh_levels && have_goal_ && sameGoal(goal, last_goal_);
-  if (reused_) {  // the cost-to-go grids depend on the terrain, the cost table and the goal only
-    if (!lattice_complete_) lattice_complete_ = runLattice(graph, lattice_time_budget);  // resume where it stopped
+  if (reused_) {  // the cost-to-go depends on the terrain, the cost table and the goal only
+    if (lattice) {
+      // Settled values stay exact; a new start only re-keys the rest and moves the stop.
+      if (!have_start_ || !sameFeet(start, last_start_)) {
+        boundFromStart(graph, start);
+        rebuildHeap();
+      }
+      lattice_complete_ = runLattice(graph, lattice_time_budget);
+    }
     return;
   }
   tolerance_ = graph.parameters().goal_position_tolerance;
@@ -337,12 +390,12 @@ void DijkstraHeuristic::build(FootstepGraph& graph, const GoalStance& goal, doub
     const auto i = static_cast<std::size_t>(leg);
     solve(two_step_reach_, &goal_[i], 1, 1.0f, &chain_to_go_[i]);
   }
-  if (graph.parameters().lattice_resolution > 0.0) {
+  if (lattice) {
+    boundFromStart(graph, start);
     seedLattice(graph, goal);
     lattice_complete_ = runLattice(graph, lattice_time_budget);
   } else {
     lattice_to_go_.clear();  // off: latticeCostToGo() is 0
-    lattice_clamp_ = kInf;
     lattice_complete_ = true;
   }
   last_goal_ = goal;
@@ -363,12 +416,12 @@ void DijkstraHeuristic::solve(double reach_radius, const Eigen::Vector2d* goals,
       if (gap <= reach_radius + 1e-9) hops.emplace_back(dx, dy);
     }
   }
-  const auto box_distance = [&](std::size_t a, std::size_t b) {
+  const auto box_distance_squared = [&](std::size_t a, std::size_t b) {
     const float* u = &level_box_[a * 4];
     const float* v = &level_box_[b * 4];
     const float gx = std::max({0.0f, v[0] - u[2], u[0] - v[2]});
     const float gy = std::max({0.0f, v[1] - u[3], u[1] - v[3]});
-    return std::hypot(gx, gy);
+    return gx * gx + gy * gy;
   };
   // reach(v) = landing(v) + H(v); H(v) = 0 at a goal, else the least reach over the hops from v.
   std::vector<float>& h = *cost_to_go;
@@ -403,7 +456,7 @@ void DijkstraHeuristic::solve(double reach_radius, const Eigen::Vector2d* goals,
       const std::size_t c2 = static_cast<std::size_t>(jy) * size_x_ + jx;
       for (int level = 0; level < level_count_[c2]; ++level) {
         const std::size_t other = c2 * kLevels + level;
-        if (d >= h[other] || box_distance(node, other) > reach_limit) continue;
+        if (d >= h[other] || box_distance_squared(node, other) > reach_limit * reach_limit) continue;
         h[other] = d;
         const float through = step + level_cost_[other] + d;
         if (through < reach[other]) {

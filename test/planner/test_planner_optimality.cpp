@@ -178,7 +178,11 @@ TEST(PlannerOptimality, HeuristicNeverExceedsTheTrueCostToGoOnThePlan) {
     if (r.status != PlanStatus::kOk) continue;
     FootstepGraph& graph = planner.graph();
     DijkstraHeuristic h;
-    h.build(graph, graph.goalStance(request.goal));
+    h.build(graph, graph.goalStance(request.goal), {request.start_left, request.start_right});
+    // Extended to the plan's cost (as the planner extends it to each f it expands), the search
+    // towards the start has settled every state of the optimal plan, and only part of the lattice.
+    h.extendTo(graph, static_cast<float>(r.statistics.path_cost), 1e9);
+    EXPECT_LT(h.latticeSettledCount(), h.latticeNodeCount() / 2) << "seed " << seed;
     double remaining = r.statistics.path_cost;
     FootPose2D previous[2] = {request.start_left, request.start_right};
     for (std::size_t i = 0; i < r.full_plan.size(); ++i) {
@@ -190,6 +194,7 @@ TEST(PlannerOptimality, HeuristicNeverExceedsTheTrueCostToGoOnThePlan) {
         LatticeState state;
         ASSERT_TRUE(graph.snap(step.pose, step.leg, &state));
         EXPECT_LE(h.latticeCostToGo(state), remaining + 1e-5) << "seed " << seed << " step " << i;
+        EXPECT_TRUE(h.latticeSettled(state)) << "seed " << seed << " step " << i;
       }
       previous[static_cast<std::size_t>(step.leg)] = step.pose;
     }
@@ -212,9 +217,10 @@ TEST(PlannerOptimality, LatticeBoundCutShortStaysBelowTheCompleteOneAndResumes) 
   ASSERT_EQ(r.status, PlanStatus::kOk) << describe(r);
   FootstepGraph& graph = planner.graph();
   const GoalStance goal = graph.goalStance(request.goal);
+  const std::array<FootPose2D, 2> start{request.start_left, request.start_right};
   DijkstraHeuristic complete, cut;
-  complete.build(graph, goal);
-  cut.build(graph, goal, 0.0);  // stops at its first time check
+  complete.build(graph, goal, start);
+  cut.build(graph, goal, start, 0.0);  // stops at its first time check
   ASSERT_GT(complete.latticeNodeCount(), 0u);
   int checked = 0, lower = 0;
   for (const PlannedFootstep& step : r.full_plan) {
@@ -226,7 +232,7 @@ TEST(PlannerOptimality, LatticeBoundCutShortStaysBelowTheCompleteOneAndResumes) 
     lower += partial < full - 1e-9;
     ++checked;
   }
-  cut.build(graph, goal);  // same terrain and goal: resumes, no budget
+  cut.build(graph, goal, start);  // same terrain, goal and start: resumes, no budget
   EXPECT_TRUE(cut.reused());
   for (const PlannedFootstep& step : r.full_plan) {
     LatticeState state;

@@ -14,11 +14,14 @@
 //    one step cannot be jumped even when it is thinner than a coarse cell.
 // A second Dijkstra with landing cost 1 + w_s * s bounds steps and safety together (it sees detours),
 // and one per leg does the same for each foot's own chain (hops <= R2).
-// A last Dijkstra runs backward over the coarse lattice itself: (coarse cell, heading group, leg),
+// A last search runs backward over the coarse lattice itself: (coarse cell, heading group, leg),
 // whose edges are the real lattice successors mapped onto coarse nodes (every fine step from any
 // pose of a coarse node lands in one of the dilated coarse targets), each landing costing
 // 1 + w_s * (least safety bound of a usable sole in the target cell). It sees the headings (turning
-// towards a detour costs steps) and is consistent on its own; it is cached per (terrain, goal).
+// towards a detour costs steps). It is an A* from the goal towards the start feet (keyed by H plus
+// the combined bound from the start), so it settles only the nodes near the plans worth having,
+// each with its exact H; the others get the frontier bound, and the planner extends the search
+// when it reaches one (extendTo). Settled values are cached per (terrain, goal).
 // h = max(n_min + safety(p), combined(p), chain_leg(p) + chain_other(q), lattice(state)). It depends
 // on the parent foot through n_min, so it is not consistent in the strict sense; docs/planner.md
 // discusses this.
@@ -30,21 +33,26 @@
 #include "safe_locomotion/planner/footstep_graph.hpp"
 
 #include <algorithm>
+#include <array>
 #include <limits>
+#include <utility>
 #include <vector>
 
 namespace safe_locomotion::planner {
 
 class DijkstraHeuristic {
  public:
-  /// Builds the safety cost-to-go grid for `goal` on the graph's current terrain. The per-cell
-  /// bounds (which need sole queries) are kept while the graph's terrain stamp is unchanged; only
-  /// the Dijkstra from the goal runs again.
-  void build(FootstepGraph& graph, const GoalStance& goal) { build(graph, goal, std::numeric_limits<double>::infinity()); }
-  /// Same, with a budget [s] for the coarse-lattice Dijkstra: when it runs out, the nodes not yet
-  /// settled get the last settled value (still a consistent lower bound, only looser). The result is
-  /// kept and reused while the terrain stamp and the goal are unchanged (and it was not cut short).
-  void build(FootstepGraph& graph, const GoalStance& goal, double lattice_time_budget);
+  /// Builds the cost-to-go for `goal` on the graph's current terrain, for a plan from the feet
+  /// `start` (left, right), with a budget [s] for the lattice search: when it runs out, the nodes
+  /// not settled get a lower bound (still admissible, only looser). The per-cell bounds (which need
+  /// sole queries) are kept while the graph's terrain stamp is unchanged, the lattice values while
+  /// the goal is also unchanged (a new start only extends the search).
+  void build(FootstepGraph& graph, const GoalStance& goal, const std::array<FootPose2D, 2>& start,
+             double lattice_time_budget = std::numeric_limits<double>::infinity());
+
+  /// Resumes the lattice search until its frontier's key exceeds `key` + the stop margin (or the
+  /// budget [s] runs out), so that the states a forward search reaches at f <= key get exact values.
+  void extendTo(FootstepGraph& graph, float key, double time_budget);
 
   /// Lower bound of w_s * (sum of the safety costs of the remaining landings) from a foot at (x, y)
   /// [-]; infinity when no chain of landings reaches a goal foot.
@@ -62,14 +70,23 @@ class DijkstraHeuristic {
   double chainCostToGo(Leg leg, double x, double y) const;
 
   /// Lower bound of the whole remaining cost of a lattice state (its foot's cell, heading and leg)
-  /// from the backward Dijkstra over the coarse lattice [-]; infinity when no goal is reachable.
+  /// from the backward search over the lattice [-]: exact where it settled the state, else the
+  /// bound its frontier gives; infinity when no goal is reachable.
   double latticeCostToGo(const LatticeState& state) const {
     if (state.ix < 0 || state.iy < 0 || state.ix >= fine_x_ || state.iy >= fine_y_) {
       return std::numeric_limits<double>::infinity();
     }
     if (lattice_to_go_.empty()) return 0.0;
-    return std::min(lattice_clamp_,
-                    lattice_to_go_[latticeNode(state.ix / lm_, state.iy / lm_, state.heading / heading_group_, state.leg)]);
+    const std::size_t cx = static_cast<std::size_t>(state.ix / lm_), cy = static_cast<std::size_t>(state.iy / lm_);
+    const std::size_t node = latticeNode(static_cast<int>(cx), static_cast<int>(cy), state.heading / heading_group_, state.leg);
+    if (lattice_done_[node]) return lattice_to_go_[node];
+    // Not settled: H + hs >= the frontier's key (a state the start cannot reach needs no bound).
+    return std::max(0.0f, frontier_ - cell_start_[cy * static_cast<std::size_t>(lsize_x_) + cx]);
+  }
+  /// True when the lattice search settled the state (latticeCostToGo() is then exact).
+  bool latticeSettled(const LatticeState& state) const {
+    if (lattice_to_go_.empty() || state.ix < 0 || state.iy < 0 || state.ix >= fine_x_ || state.iy >= fine_y_) return false;
+    return lattice_done_[latticeNode(state.ix / lm_, state.iy / lm_, state.heading / heading_group_, state.leg)];
   }
 
   /// h of a node: the largest of stepsToGo + safetyCostToGo, combinedCostToGo, and the two feet's
@@ -79,15 +96,19 @@ class DijkstraHeuristic {
     return std::max({stepsToGo(leg, foot, other) + safetyCostToGo(foot.x, foot.y), combinedCostToGo(foot.x, foot.y),
                      chains});
   }
-  /// h of a lattice node [-]: latticeCostToGo() once the lattice Dijkstra is complete (consistent, and
-  /// nearly always the tightest), else the larger of it and value().
+  /// h of a lattice node [-]: latticeCostToGo() where the lattice search settled the node (exact,
+  /// nearly always the tightest), else the larger of its frontier bound and value().
   double value(const LatticeState& state, const FootPose2D& foot, const FootPose2D& other) const {
     const double lattice = latticeCostToGo(state);
-    if (lattice_complete_ && !lattice_to_go_.empty()) return lattice;
+    if (latticeSettled(state)) return lattice;
     return std::max(value(state.leg, foot, other), lattice);
   }
-  /// True when the lattice Dijkstra settled every node (not cut short by its budget).
+  /// True when the lattice search reached its stop (not cut short by its budget).
   bool latticeComplete() const { return lattice_complete_ && !lattice_to_go_.empty(); }
+  /// Lattice nodes the search has settled so far.
+  std::size_t latticeSettledCount() const {
+    return static_cast<std::size_t>(std::count(lattice_done_.begin(), lattice_done_.end(), true));
+  }
 
   /// Number of coarse lattice nodes of the last build (cells x heading groups x legs).
   std::size_t latticeNodeCount() const { return lattice_to_go_.size(); }
@@ -112,9 +133,13 @@ class DijkstraHeuristic {
   }
   void buildLevels(FootstepGraph& graph);
   void buildCoarseSteps(const FootstepGraph& graph);
-  /// Starts the coarse-lattice Dijkstra: the nodes that can close the plan, with the closing cost.
+  /// Starts the lattice search: the nodes that can close the plan, with the closing cost.
   void seedLattice(FootstepGraph& graph, const GoalStance& goal);
-  /// Runs (or resumes) it; false when the budget [s] ran out before every node was settled.
+  /// The search's queue from every node with a tentative value and not settled yet.
+  void rebuildHeap();
+  /// The bound hs per lattice cell of the cost from `start` to a landing there, and the start's nodes.
+  void boundFromStart(FootstepGraph& graph, const std::array<FootPose2D, 2>& start);
+  /// Runs (or resumes) it; false when the budget [s] ran out before its stop.
   bool runLattice(FootstepGraph& graph, double time_budget);
   /// True when some sole of heading group `group` centred in lattice cell `cell` is usable
   /// (evaluated once, when first asked).
@@ -158,11 +183,15 @@ class DijkstraHeuristic {
   std::vector<std::vector<CoarseStep>> coarse_predecessors_;
   int coarse_reach_{0};                   ///< largest |dx|, |dy| of a coarse step [lattice cells]
   std::vector<float> lattice_to_go_;      ///< per coarse lattice node: H with landing cost 1 + w_s * s
-  std::vector<std::vector<std::uint32_t>> buckets_;  ///< Dial's ring of buckets of width 1 (node indices)
-  std::vector<bool> lattice_done_;        ///< settled nodes of the running Dijkstra
-  std::size_t bucket_{0};                 ///< floor of the values being settled
-  std::size_t queued_{0};                 ///< entries in the buckets
-  float lattice_clamp_{std::numeric_limits<float>::infinity()};  ///< H of the nodes left unsettled
+  std::vector<bool> lattice_done_;        ///< settled nodes: lattice_to_go_ is exact there
+  std::vector<std::pair<float, std::uint32_t>> heap_;  ///< the search's queue: (H + hs, node), min first
+  std::vector<float> cell_start_;         ///< per lattice cell: hs, bound of the cost from the start to land there
+  float frontier_{0.0f};                  ///< least key left in the queue when the search stopped
+  float stop_key_{std::numeric_limits<float>::infinity()};  ///< the search stops past this key
+  static constexpr std::size_t kNoNode = std::numeric_limits<std::size_t>::max();
+  std::array<std::size_t, 2> root_nodes_{{kNoNode, kNoNode}};  ///< the start feet's lattice nodes
+  bool have_start_{false};
+  std::array<FootPose2D, 2> last_start_{};
   bool lattice_complete_{false};
   bool have_goal_{false};
   bool reused_{false};
