@@ -246,12 +246,15 @@ PlanResult FootstepPlanner::plan(const terrain::TerrainMap& map, const terrain::
     open_.pop_back();
     Node& top = nodes_[entry.node];
     if (top.closed || entry.g > static_cast<float>(top.g)) continue;  // stale entry
-    if (refine_lattice && !top.root && !top.goal && !dijkstra_.latticeSettled(top.state)) {
-      // Its h is the lattice search's frontier bound only: extend that search past this f, then
-      // expand the node only if its exact h keeps it first (else it goes back with that h).
-      dijkstra_.extendTo(graph, static_cast<float>(entry.f), 0.5 * time_limit - seconds(Clock::now() - start_time));
-      const FootPose2D other = poseOf(nodes_[top.parent]);
-      const double h = heuristic(top, poseOf(top), other, goal);
+    if (refine_lattice && !top.root && !top.goal && !top.h_exact) {
+      // Its h was the lattice search's frontier bound when it was queued: extend that search past
+      // this f if needed, then expand the node only if its exact h keeps it first (else it goes
+      // back with that h).
+      if (!dijkstra_.latticeSettled(top.state)) {
+        dijkstra_.extendTo(graph, static_cast<float>(entry.f), 0.5 * time_limit - seconds(Clock::now() - start_time));
+      }
+      const double h = heuristic(top, poseOf(top), poseOf(nodes_[top.parent]), goal);
+      top.h_exact = dijkstra_.latticeSettled(top.state);
       if (h > top.h + 1e-6) {
         top.h = static_cast<float>(h);
         open_.push_back({top.g + epsilon * h, static_cast<float>(top.g), entry.node});
@@ -328,6 +331,7 @@ PlanResult FootstepPlanner::plan(const terrain::TerrainMap& map, const terrain::
       m.parent = index;
       m.depth = static_cast<std::uint16_t>(n.depth + 1);
       m.h = static_cast<float>(h);
+      m.h_exact = is_goal || !refine_lattice || dijkstra_.latticeSettled(state);
       open_.push_back({g + epsilon * m.h, static_cast<float>(g), slot});
       std::push_heap(open_.begin(), open_.end(), heap_less);
     };

@@ -63,6 +63,7 @@ class FootstepPlanner {
     bool closed{false};
     bool root{false};
     bool goal{false};
+    bool h_exact{true};  ///< false: h is the lattice search's frontier bound, refined when popped
   };
   struct OpenEntry {  // 16 bytes
     double f;
