@@ -264,6 +264,7 @@ void DijkstraHeuristic::boundFromStart(FootstepGraph& graph, const std::array<Fo
         on ? latticeNode(state.ix / lm_, state.iy / lm_, state.heading / heading_group_, leg) : kNoNode;
   }
   stop_key_ = kInf;
+  root_settled_ = false;
   have_start_ = true;
   last_start_ = start;
 }
@@ -317,7 +318,10 @@ bool DijkstraHeuristic::runLattice(FootstepGraph& graph, double time_budget) {
     if (lattice_done_[node]) continue;  // stale entry
     lattice_done_[node] = true;
     const float value = to_go[node];
-    if (node == root_nodes_[0] || node == root_nodes_[1]) stop_key_ = std::min(stop_key_, value + kStopMargin);
+    if (!root_settled_ && (node == root_nodes_[0] || node == root_nodes_[1])) {
+      root_settled_ = true;  // the first start node settled gives the plan's cost
+      stop_key_ = value + kStopMargin;
+    }
     const std::size_t c = node % cells;
     const std::size_t plane = node / cells;
     const Leg leg = static_cast<Leg>(plane & 1u);

@@ -190,6 +190,7 @@ class DijkstraHeuristic {
   float stop_key_{std::numeric_limits<float>::infinity()};  ///< the search stops past this key
   static constexpr std::size_t kNoNode = std::numeric_limits<std::size_t>::max();
   std::array<std::size_t, 2> root_nodes_{{kNoNode, kNoNode}};  ///< the start feet's lattice nodes
+  bool root_settled_{false};              ///< one of them is settled (stop_key_ is then finite)
   bool have_start_{false};
   std::array<FootPose2D, 2> last_start_{};
   bool lattice_complete_{false};
