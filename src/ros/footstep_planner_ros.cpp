@@ -68,6 +68,7 @@ FootstepPlannerRos::FootstepPlannerRos(ros::NodeHandle private_nh) : private_nh_
   config.max_safety_cost = p.max_safety_cost;
   config.unknown_cost = p.support.unknown_cost;
   config.time_limit = p.time_limit;
+  config.lattice_resolution = p.lattice_resolution;
   reconfigure_server_->updateConfig(config);
   reconfigure_server_->setCallback(
       [this](FootstepPlannerConfig& c, std::uint32_t level) { onReconfigure(c, level); });
@@ -465,6 +466,7 @@ void FootstepPlannerRos::onReconfigure(FootstepPlannerConfig& config, std::uint3
   p.max_safety_cost = config.max_safety_cost;
   p.support.unknown_cost = config.unknown_cost;
   p.time_limit = config.time_limit;
+  p.lattice_resolution = config.lattice_resolution;
   std::string error;
   if (!planner_->setParameters(p, &error)) {
     ROS_WARN_NAMED(kName, "reconfigure refused: %s", error.c_str());
@@ -474,10 +476,13 @@ void FootstepPlannerRos::onReconfigure(FootstepPlannerConfig& config, std::uint3
     config.max_safety_cost = current.max_safety_cost;
     config.unknown_cost = current.support.unknown_cost;
     config.time_limit = current.time_limit;
+    config.lattice_resolution = current.lattice_resolution;
     return;
   }
-  ROS_INFO_NAMED(kName, "reconfigured: w_s %.3g, epsilon %.3g, c_max %.3g, unknown cost %.3g, time limit %.3g s",
-                 p.safety_weight, p.heuristic_weight, p.max_safety_cost, p.support.unknown_cost, p.time_limit);
+  ROS_INFO_NAMED(kName,
+                 "reconfigured: w_s %.3g, epsilon %.3g, c_max %.3g, unknown cost %.3g, time limit %.3g s, lattice %.3g m",
+                 p.safety_weight, p.heuristic_weight, p.max_safety_cost, p.support.unknown_cost, p.time_limit,
+                 p.lattice_resolution);
 }
 
 }  // namespace safe_locomotion

@@ -232,6 +232,16 @@ TEST(FootstepPlannerNode, ReconfiguredWithoutSafetyWeightCrossesOnTheSponge) {
   EXPECT_NEAR(r.statistics.path_cost, static_cast<double>(r.full_plan.footsteps.size()), 1e-6);
   // A value outside the .cfg range is clamped, never taken as it is.
   EXPECT_FALSE(reconfigure("heuristic_weight", 0.5));
+  // The heuristic's lattice cell: off (grid bounds only) still plans the same optimal crossing;
+  // a cell below the map's 0.02 m is refused and the old value stays.
+  const PlanFootsteps::Response before = call(request(2.5, 0.0));
+  ASSERT_TRUE(reconfigure("lattice_resolution", 0.0));
+  const PlanFootsteps::Response grid_only = call(request(2.5, 0.0));
+  EXPECT_FALSE(reconfigure("lattice_resolution", 0.01));
+  ASSERT_TRUE(reconfigure("lattice_resolution", 0.02));
+  ASSERT_EQ(grid_only.status.code, Status::OK) << describe(grid_only);
+  EXPECT_NEAR(grid_only.statistics.path_cost, before.statistics.path_cost, 1e-6);
+  EXPECT_GT(grid_only.statistics.expansions, before.statistics.expansions);
 }
 
 TEST(FootstepPlannerNode, ActionGivesTheServiceResultWithFeedback) {
