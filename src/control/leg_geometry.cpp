@@ -1,10 +1,12 @@
 #include "safe_locomotion/control/leg_geometry.hpp"
 
+#include "safe_locomotion/common/text_file.hpp"
+
 #include <urdf_parser/urdf_parser.h>
 
 #include <algorithm>
 #include <cmath>
-#include <fstream>
+#include <optional>
 #include <sstream>
 #include <vector>
 
@@ -126,11 +128,9 @@ LegGeometry legGeometryFromUrdfString(const std::string& urdf_xml, Leg side, con
 }
 
 LegGeometry legGeometryFromUrdf(const std::string& urdf_path, Leg side, const LegUrdfNames& names) {
-  std::ifstream file(urdf_path);
-  if (!file) throw LegGeometryError("legGeometryFromUrdf: cannot open '" + urdf_path + "'");
-  std::stringstream text;
-  text << file.rdbuf();
-  return legGeometryFromUrdfString(text.str(), side, names);
+  const std::optional<std::string> text = readWholeFile(urdf_path);
+  if (!text) throw LegGeometryError("legGeometryFromUrdf: cannot open '" + urdf_path + "'");
+  return legGeometryFromUrdfString(*text, side, names);
 }
 
 }  // namespace safe_locomotion::control

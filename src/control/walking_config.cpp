@@ -1,12 +1,13 @@
 #include "safe_locomotion/control/walking_config.hpp"
 
+#include "safe_locomotion/common/text_file.hpp"
+
 #include <yaml-cpp/yaml.h>
 
 #include <cmath>
-#include <fstream>
 #include <functional>
 #include <map>
-#include <sstream>
+#include <optional>
 
 namespace safe_locomotion::control {
 namespace {
@@ -188,11 +189,9 @@ WalkingControllerConfig parseWalkingControllerConfig(const std::string& yaml, co
 }
 
 WalkingControllerConfig loadWalkingControllerConfig(const std::string& path) {
-  std::ifstream file(path);
-  if (!file) throw WalkingConfigError(path + ": cannot open");
-  std::stringstream text;
-  text << file.rdbuf();
-  return parseWalkingControllerConfig(text.str(), path);
+  const std::optional<std::string> text = readWholeFile(path);
+  if (!text) throw WalkingConfigError(path + ": cannot open");
+  return parseWalkingControllerConfig(*text, path);
 }
 
 }  // namespace safe_locomotion::control

@@ -1,5 +1,5 @@
 #include "safe_locomotion/planner/footstep_model.hpp"
-#include "text_file.hpp"
+#include "yaml_file.hpp"
 
 #include <yaml-cpp/yaml.h>
 
@@ -129,13 +129,7 @@ std::string validate(const FootstepModel& m) {
 }
 
 FootstepModel parseFootstepModel(const std::string& yaml_text, const std::string& source_name) {
-  YAML::Node root;
-  try {
-    root = YAML::Load(yaml_text);
-  } catch (const YAML::Exception& e) {
-    throw std::runtime_error(source_name + ": YAML syntax: " + e.what());
-  }
-  if (!root.IsMap()) throw std::runtime_error(source_name + ": top level must be a map");
+  const YAML::Node root = parseYamlMap(yaml_text, source_name);
   FootstepModel model;
   const YAML::Node sole = root["sole"];
   if (!sole) throw std::runtime_error(source_name + ": missing key 'sole'");

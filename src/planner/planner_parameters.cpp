@@ -1,5 +1,5 @@
 #include "safe_locomotion/planner/planner_parameters.hpp"
-#include "text_file.hpp"
+#include "yaml_file.hpp"
 
 #include <yaml-cpp/yaml.h>
 
@@ -56,13 +56,7 @@ std::string validate(const PlannerParameters& p) {
 }
 
 PlannerParameters parsePlannerParameters(const std::string& yaml_text, const std::string& source_name) {
-  YAML::Node root;
-  try {
-    root = YAML::Load(yaml_text);
-  } catch (const YAML::Exception& e) {
-    throw std::runtime_error(source_name + ": YAML syntax: " + e.what());
-  }
-  if (!root.IsMap()) throw std::runtime_error(source_name + ": top level must be a map");
+  const YAML::Node root = parseYamlMap(yaml_text, source_name);
   PlannerParameters p;
   const auto read = [&](const char* key, auto* value) {
     if (!root[key]) return;

@@ -1,5 +1,7 @@
 #include "text_file.hpp"
 
+#include "safe_locomotion/common/text_file.hpp"
+
 #include <fcntl.h>
 #include <sys/stat.h>
 #include <unistd.h>
@@ -8,9 +10,9 @@
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
-#include <fstream>
-#include <sstream>
+#include <optional>
 #include <system_error>
+#include <utility>
 #include <vector>
 
 namespace safe_locomotion::safety::detail {
@@ -96,12 +98,9 @@ Outcome readTextFile(const std::string& path, std::string* text) {
   std::error_code error;
   if (!fs::exists(path, error)) return Outcome::error(OutcomeCode::kNotFound, "file '" + path + "' does not exist");
   if (!fs::is_regular_file(path, error)) return storageError(path, "is not a regular file");
-  std::ifstream file(path, std::ios::binary);
-  if (!file) return storageError(path, "cannot be opened for reading");
-  std::ostringstream content;
-  content << file.rdbuf();
-  if (file.bad()) return storageError(path, "cannot be read");
-  *text = content.str();
+  std::optional<std::string> content = readWholeFile(path);
+  if (!content) return storageError(path, "cannot be opened or read");
+  *text = std::move(*content);
   return Outcome::ok();
 }
 

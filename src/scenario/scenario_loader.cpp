@@ -2,11 +2,13 @@
 // every default below is listed there (and only there besides this file and scenario.hpp).
 #include "safe_locomotion/scenario/scenario.hpp"
 
+#include "safe_locomotion/common/text_file.hpp"
+
 #include "yaml_field.hpp"
 
 #include <cmath>
 #include <filesystem>
-#include <fstream>
+#include <optional>
 #include <set>
 #include <sstream>
 #include <system_error>
@@ -250,12 +252,9 @@ Scenario loadScenario(const std::string& path) {
   std::error_code error;
   if (!std::filesystem::exists(path, error)) throw ScenarioError(path + ": no such file");
   if (!std::filesystem::is_regular_file(path, error)) throw ScenarioError(path + ": not a regular file");
-  std::ifstream file(path, std::ios::binary);
-  if (!file) throw ScenarioError(path + ": cannot open for reading");
-  std::ostringstream text;
-  text << file.rdbuf();
-  if (file.bad()) throw ScenarioError(path + ": read error");
-  return parseScenario(text.str(), path);
+  const std::optional<std::string> text = readWholeFile(path);
+  if (!text) throw ScenarioError(path + ": cannot open or read it");
+  return parseScenario(*text, path);
 }
 
 }  // namespace safe_locomotion::scenario

@@ -2,13 +2,14 @@
 // is one pass.
 #include "safe_locomotion/sim/robot_model.hpp"
 
+#include "safe_locomotion/common/text_file.hpp"
+
 #include <urdf_parser/urdf_parser.h>
 
 #include <cmath>
-#include <fstream>
 #include <functional>
 #include <limits>
-#include <sstream>
+#include <optional>
 
 namespace safe_locomotion::sim {
 namespace {
@@ -74,12 +75,10 @@ LinkInfo readLink(const urdf::Link& link) {
 }  // namespace
 
 RobotModel RobotModel::fromFile(const std::string& path) {
-  std::ifstream file(path);
-  if (!file) throw RobotModelError("cannot open URDF file '" + path + "'");
-  std::stringstream text;
-  text << file.rdbuf();
+  const std::optional<std::string> text = readWholeFile(path);
+  if (!text) throw RobotModelError("cannot open URDF file '" + path + "'");
   try {
-    return fromString(text.str());
+    return fromString(*text);
   } catch (const RobotModelError& e) {
     throw RobotModelError(path + ": " + e.what());
   }
