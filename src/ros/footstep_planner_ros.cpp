@@ -63,12 +63,7 @@ FootstepPlannerRos::FootstepPlannerRos(ros::NodeHandle private_nh) : private_nh_
       std::make_unique<dynamic_reconfigure::Server<FootstepPlannerConfig>>(reconfigure_mutex_, private_nh_);
   FootstepPlannerConfig config = FootstepPlannerConfig::__getDefault__();
   const planner::PlannerParameters& p = planner_->parameters();
-  config.safety_weight = p.safety_weight;
-  config.heuristic_weight = p.heuristic_weight;
-  config.max_safety_cost = p.max_safety_cost;
-  config.unknown_cost = p.support.unknown_cost;
-  config.time_limit = p.time_limit;
-  config.lattice_resolution = p.lattice_resolution;
+  copyTunables(p, &config);
   reconfigure_server_->updateConfig(config);
   reconfigure_server_->setCallback(
       [this](FootstepPlannerConfig& c, std::uint32_t level) { onReconfigure(c, level); });
@@ -458,6 +453,15 @@ void FootstepPlannerRos::onCloud(const sensor_msgs::PointCloud2::ConstPtr& cloud
                   report.points_dropped, report.cells_updated);
 }
 
+void FootstepPlannerRos::copyTunables(const planner::PlannerParameters& p, FootstepPlannerConfig* config) {
+  config->safety_weight = p.safety_weight;
+  config->heuristic_weight = p.heuristic_weight;
+  config->max_safety_cost = p.max_safety_cost;
+  config->unknown_cost = p.support.unknown_cost;
+  config->time_limit = p.time_limit;
+  config->lattice_resolution = p.lattice_resolution;
+}
+
 void FootstepPlannerRos::onReconfigure(FootstepPlannerConfig& config, std::uint32_t /*level*/) {
   std::lock_guard<std::mutex> lock(mutex_);
   planner::PlannerParameters p = planner_->parameters();
@@ -470,13 +474,7 @@ void FootstepPlannerRos::onReconfigure(FootstepPlannerConfig& config, std::uint3
   std::string error;
   if (!planner_->setParameters(p, &error)) {
     ROS_WARN_NAMED(kName, "reconfigure refused: %s", error.c_str());
-    const planner::PlannerParameters& current = planner_->parameters();
-    config.safety_weight = current.safety_weight;
-    config.heuristic_weight = current.heuristic_weight;
-    config.max_safety_cost = current.max_safety_cost;
-    config.unknown_cost = current.support.unknown_cost;
-    config.time_limit = current.time_limit;
-    config.lattice_resolution = current.lattice_resolution;
+    copyTunables(planner_->parameters(), &config);
     return;
   }
   ROS_INFO_NAMED(kName,

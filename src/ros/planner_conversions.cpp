@@ -1,6 +1,8 @@
 // Conversions between the planner/terrain core types and the ROS messages.
 #include "safe_locomotion/ros/planner_conversions.hpp"
 
+#include <tf2_eigen/tf2_eigen.h>
+
 #include <cmath>
 #include <cstring>
 
@@ -19,11 +21,7 @@ safe_locomotion::Footstep toMsg(const planner::PlannedFootstep& step, const terr
   out.pose.position.x = step.pose.x;
   out.pose.position.y = step.pose.y;
   out.pose.position.z = step.z;
-  const Eigen::Quaterniond q = step.orientation.normalized();
-  out.pose.orientation.w = q.w();
-  out.pose.orientation.x = q.x();
-  out.pose.orientation.y = q.y();
-  out.pose.orientation.z = q.z();
+  out.pose.orientation = tf2::toMsg(step.orientation.normalized());
   out.dimensions.x = sole.length;
   out.dimensions.y = sole.width;
   out.dimensions.z = kSoleThickness;

@@ -1,6 +1,7 @@
 #include "safe_locomotion/ros/safety_conversions.hpp"
 
 #include <ros/time.h>
+#include <tf2_eigen/tf2_eigen.h>
 
 namespace safe_locomotion::ros_conversions {
 namespace {
@@ -45,13 +46,8 @@ safe_locomotion::AscertainmentTrial toMsg(const safety::Trial& trial) {
   message.label = trial.label;
   message.foothold.header.frame_id = trial.foothold.frame_id;
   message.foothold.header.stamp = message.stamp;
-  message.foothold.pose.position.x = trial.foothold.position.x();
-  message.foothold.pose.position.y = trial.foothold.position.y();
-  message.foothold.pose.position.z = trial.foothold.position.z();
-  message.foothold.pose.orientation.x = trial.foothold.orientation.x();
-  message.foothold.pose.orientation.y = trial.foothold.orientation.y();
-  message.foothold.pose.orientation.z = trial.foothold.orientation.z();
-  message.foothold.pose.orientation.w = trial.foothold.orientation.w();
+  message.foothold.pose.position = tf2::toMsg(trial.foothold.position);
+  message.foothold.pose.orientation = tf2::toMsg(trial.foothold.orientation);
   message.delta_force = trial.delta_force;
   message.delta_position = trial.delta_position;
   message.stiffness = trial.stiffness;
@@ -75,9 +71,8 @@ safety::Trial trialFromMsg(const safe_locomotion::AscertainmentTrial& message) {
   safety::Trial trial;
   trial.label = message.label;
   trial.foothold.frame_id = message.foothold.header.frame_id;
-  const auto& p = message.foothold.pose.position;
   const auto& q = message.foothold.pose.orientation;
-  trial.foothold.position = Eigen::Vector3d(p.x, p.y, p.z);
+  tf2::fromMsg(message.foothold.pose.position, trial.foothold.position);
   // An all-zero quaternion (an unset message field) means "no orientation given": identity.
   const bool unset = q.x == 0.0 && q.y == 0.0 && q.z == 0.0 && q.w == 0.0;
   trial.foothold.orientation = unset ? Eigen::Quaterniond::Identity() : Eigen::Quaterniond(q.w, q.x, q.y, q.z);

@@ -65,6 +65,8 @@ class FootstepPlannerRos {
   void onTable(const MaterialCostArray::ConstPtr& message);
   void onCloud(const sensor_msgs::PointCloud2::ConstPtr& cloud);
   void onReconfigure(FootstepPlannerConfig& config, std::uint32_t level);
+  /// The reconfigurable fields of `p` into `config` (start-up values, and a refused request undone).
+  static void copyTunables(const planner::PlannerParameters& p, FootstepPlannerConfig* config);
 
   ros::NodeHandle private_nh_;
   bool configured_{false};
