@@ -66,10 +66,10 @@ Measured run(const FootstepModel& model, PlannerParameters p, const terrain::Ter
 void print(const char* name, const Measured& m) {
   const PlanStatistics& s = m.last.statistics;
   std::printf("%-44s %-12s median %9.2f ms  min %9.2f ms  steps %3zu  cost %7.2f  expansions %8u  generated %9u  "
-              "reopened %6u  sole queries %8u  terrain %6.2f ms  safety %6.2f ms  heuristic %6.2f ms  search %7.2f ms  "
+              "reopened %6u  sole queries %8u  lattice settled %8u  terrain %6.2f ms  safety %6.2f ms  heuristic %6.2f ms  search %7.2f ms  "
               "sponge %d metal %d\n",
               name, statusName(m.last.status), m.median_ms, m.min_ms, m.last.full_plan.size(), s.path_cost,
-              s.expansions, s.generated, s.reopened, s.sole_queries, 1e3 * s.time_terrain, 1e3 * s.time_safety,
+              s.expansions, s.generated, s.reopened, s.sole_queries, s.lattice_settled, 1e3 * s.time_terrain, 1e3 * s.time_safety,
               1e3 * s.time_heuristic, 1e3 * s.time_search, m.uses_sponge, m.uses_metal);
 }
 
@@ -180,12 +180,13 @@ int main(int argc, char** argv) {
   std::printf("speed-up over the paper's 18.2 s: %.0fx\n", 18200.0 / std::max(1e-6, m_safety.median_ms));
   std::printf("fig6_safety_ms=%.3f fig6_nosafety_ms=%.3f safety_ratio=%.2f paper_heuristic_fig6_ms=%.3f "
               "paper_heuristic_nosafety_ms=%.3f step_heuristic_safety_ms=%.3f fig6_steps=%zu fig6_expansions=%u "
-              "fig6_cold_ms=%.3f weighted2_fig6_ms=%.3f weighted2_fig6_cost=%.2f large_map_ms=%.3f large_map_status=%s "
+              "fig6_cold_ms=%.3f fig6_lattice_settled=%u weighted2_fig6_ms=%.3f weighted2_fig6_cost=%.2f large_map_ms=%.3f large_map_status=%s "
               "large_map_steps=%zu large_map_expansions=%u large_map_cold_ms=%.1f grid_only_fig6_ms=%.3f "
               "speedup_vs_grid_only=%.1f weighted2_large_map_ms=%.3f weighted2_large_map_steps=%zu "
               "fig6_file_safety_ms=%.3f fig6_file_nosafety_ms=%.3f fig6_file_safety_steps=%zu peak_rss_mb=%.1f\n",
               m_safety.median_ms, m_nosafety.median_ms, ratio, m_paper.median_ms, m_paper_off.median_ms,
               m_step.median_ms, m_safety.last.full_plan.size(), m_safety.last.statistics.expansions, m_cold.median_ms,
+              m_cold.last.statistics.lattice_settled,
               m_weighted.median_ms, m_weighted.last.statistics.path_cost, m_large.median_ms,
               statusName(m_large.last.status), m_large.last.full_plan.size(), m_large.last.statistics.expansions,
               m_large.cold_ms, m_grid.median_ms, speedup,

@@ -68,11 +68,12 @@ bool FootstepPlanner::setParameters(const PlannerParameters& parameters, std::st
 }
 
 double FootstepPlanner::heuristic(const Node& node, const FootPose2D& pose, const FootPose2D& other,
-                                  const GoalStance& goal) const {
+                                  const GoalStance& goal, bool* exact) const {
+  if (exact != nullptr) *exact = true;
   if (node.root) return 0.0;
   switch (parameters_.heuristic) {
     case HeuristicMode::kDijkstra:
-      return parameters_.lattice_resolution > 0.0 ? dijkstra_.value(node.state, pose, other)
+      return parameters_.lattice_resolution > 0.0 ? dijkstra_.value(node.state, pose, other, exact)
                                            : dijkstra_.value(node.state.leg, pose, other);
     case HeuristicMode::kPaper:
       return paperHeuristic(*graph_, pose, goal.foot[static_cast<std::size_t>(node.state.leg)], true);
@@ -219,7 +220,6 @@ PlanResult FootstepPlanner::plan(const terrain::TerrainMap& map, const terrain::
   node_index_.clear();
   const auto heap_less = [](const OpenEntry& a, const OpenEntry& b) { return a.f > b.f || (a.f == b.f && a.g < b.g); };
   const double epsilon = parameters_.heuristic_weight;
-  const bool refine_lattice = parameters_.heuristic == HeuristicMode::kDijkstra && parameters_.lattice_resolution > 0.0;
   start_feet_[0] = request.start_left;
   start_feet_[1] = request.start_right;
   const FootPose2D* start_feet = start_feet_;
@@ -246,15 +246,16 @@ PlanResult FootstepPlanner::plan(const terrain::TerrainMap& map, const terrain::
     open_.pop_back();
     Node& top = nodes_[entry.node];
     if (top.closed || entry.g > static_cast<float>(top.g)) continue;  // stale entry
-    if (refine_lattice && !top.root && !top.goal && !top.h_exact) {
+    if (!top.h_exact) {
       // Its h was the lattice search's frontier bound when it was queued: extend that search past
       // this f if needed, then expand the node only if its exact h keeps it first (else it goes
       // back with that h).
       if (!dijkstra_.latticeSettled(top.state)) {
         dijkstra_.extendTo(graph, static_cast<float>(entry.f), 0.5 * time_limit - seconds(Clock::now() - start_time));
       }
-      const double h = heuristic(top, poseOf(top), poseOf(nodes_[top.parent]), goal);
-      top.h_exact = dijkstra_.latticeSettled(top.state);
+      bool exact = false;
+      const double h = heuristic(top, poseOf(top), poseOf(nodes_[top.parent]), goal, &exact);
+      top.h_exact = exact;
       if (h > top.h + 1e-6) {
         top.h = static_cast<float>(h);
         open_.push_back({top.g + epsilon * h, static_cast<float>(top.g), entry.node});
@@ -306,10 +307,11 @@ PlanResult FootstepPlanner::plan(const terrain::TerrainMap& map, const terrain::
       ++stats.generated;
       const double g = n.g + cost;
       double h = 0.0;
+      bool exact = true;
       if (!is_goal) {
         Node probe;
         probe.state = state;
-        h = heuristic(probe, graph.pose(state), pose, goal);
+        h = heuristic(probe, graph.pose(state), pose, goal, &exact);
         if (std::isinf(h)) return;  // no goal reachable from there: never stored
       }
       bool inserted;
@@ -331,7 +333,7 @@ PlanResult FootstepPlanner::plan(const terrain::TerrainMap& map, const terrain::
       m.parent = index;
       m.depth = static_cast<std::uint16_t>(n.depth + 1);
       m.h = static_cast<float>(h);
-      m.h_exact = is_goal || !refine_lattice || dijkstra_.latticeSettled(state);
+      m.h_exact = exact;
       open_.push_back({g + epsilon * m.h, static_cast<float>(g), slot});
       std::push_heap(open_.begin(), open_.end(), heap_less);
     };
@@ -352,6 +354,9 @@ PlanResult FootstepPlanner::plan(const terrain::TerrainMap& map, const terrain::
     }
   }
 
+  if (parameters_.heuristic == HeuristicMode::kDijkstra) {
+    stats.lattice_settled = static_cast<std::uint32_t>(dijkstra_.latticeSettledCount());
+  }
   if (found) {
     buildPlan(goal_node, &result);
     result.status = PlanStatus::kOk;

@@ -189,12 +189,14 @@ void DijkstraHeuristic::seedLattice(FootstepGraph& graph, const GoalStance& goal
   const std::size_t cells = static_cast<std::size_t>(lsize_x_) * static_cast<std::size_t>(lsize_y_);
   lattice_to_go_.assign(cells * static_cast<std::size_t>(group_count_) * 2, kInf);
   lattice_done_.assign(lattice_to_go_.size(), false);
+  settled_count_ = 0;
   heap_.clear();
   frontier_ = 0.0f;
   const terrain::TerrainMap& map = *graph.map();
   const PlannerParameters& p = graph.parameters();
   const int radius = static_cast<int>(std::ceil(p.goal_position_tolerance / map.resolution()));
   const int turns = static_cast<int>(std::ceil(p.goal_yaw_tolerance / (2.0 * M_PI / p.heading_count)));
+  std::vector<std::size_t> seeds;
   for (Leg leg : {Leg::kLeft, Leg::kRight}) {
     const LatticeState& target = goal.snapped[static_cast<std::size_t>(otherLeg(leg))];
     if (!goal.on_map[0] || !goal.on_map[1]) continue;
@@ -208,12 +210,18 @@ void DijkstraHeuristic::seedLattice(FootstepGraph& graph, const GoalStance& goal
           const LatticeState t{s.ix + dx, s.iy + dy, ((s.heading + dh) % p.heading_count + p.heading_count) % p.heading_count, leg};
           if (!map.contains(t.ix, t.iy) || !graph.nearGoal(goal, graph.pose(t), leg)) continue;
           const std::size_t node = latticeNode(t.ix / lm_, t.iy / lm_, t.heading / heading_group_, leg);
+          if (std::isinf(lattice_to_go_[node])) seeds.push_back(node);
           if (close_cost < lattice_to_go_[node]) lattice_to_go_[node] = close_cost;
         }
       }
     }
   }
-  rebuildHeap();
+  // The seeds only (a few hundred nodes): no scan of the whole lattice.
+  for (const std::size_t node : seeds) {
+    const float key = lattice_to_go_[node] + cell_start_[node % cells];
+    if (!std::isinf(key)) heap_.push_back({key, static_cast<std::uint32_t>(node)});
+  }
+  std::make_heap(heap_.begin(), heap_.end(), std::greater<>());
 }
 
 void DijkstraHeuristic::rebuildHeap() {
@@ -317,6 +325,7 @@ bool DijkstraHeuristic::runLattice(FootstepGraph& graph, double time_budget) {
     heap_.pop_back();
     if (lattice_done_[node]) continue;  // stale entry
     lattice_done_[node] = true;
+    ++settled_count_;
     const float value = to_go[node];
     if (!root_settled_ && (node == root_nodes_[0] || node == root_nodes_[1])) {
       root_settled_ = true;  // the first start node settled gives the plan's cost

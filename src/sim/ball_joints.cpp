@@ -127,15 +127,16 @@ void readBallJoints(OdeWorld& world) {
     const dBodyID parent = dJointGetBody(b.ball, 0), child = dJointGetBody(b.ball, 1);
     const Eigen::Vector3d omega =
         frame.transpose() * (toEigen3(dBodyGetAngularVel(child)) - toEigen3(dBodyGetAngularVel(parent)));
-    b.dq = currentAxes(b).partialPivLu().solve(omega);
+    const Eigen::Matrix3d axes = currentAxes(b);
+    b.dq = axes.partialPivLu().solve(omega);
+    b.world_axes = frame * axes;  // for the next servo command: the bodies do not move before it
   }
 }
 
 void commandBallJoints(OdeWorld& world, const SimConfig& config, const Eigen::VectorXd& q_ref) {
   for (OdeWorld::BallJoint& b : world.balls) {
-    const Eigen::Matrix3d frame = world.linkPose(b.parent_link).linear() * b.frame;
     // Row i of the inverse: the direction along which the relative angular velocity is joint i's rate.
-    const Eigen::Matrix3d reciprocal = (frame * currentAxes(b)).inverse();
+    const Eigen::Matrix3d reciprocal = b.world_axes.inverse();
     for (int i = 0; i < 3; ++i) {
       const auto k = static_cast<std::size_t>(b.dof[static_cast<std::size_t>(i)]);
       const Eigen::Vector3d d = reciprocal.row(i).transpose();

@@ -98,6 +98,7 @@ struct OdeWorld {
     std::array<int, 3> dof{{-1, -1, -1}};
     Eigen::Vector3d q{Eigen::Vector3d::Zero()};   ///< joint angles, as of the last readout [rad]
     Eigen::Vector3d dq{Eigen::Vector3d::Zero()};  ///< joint rates [rad/s]
+    Eigen::Matrix3d world_axes{Eigen::Matrix3d::Identity()};  ///< columns: the joint axes in the world, as of q
   };
   std::vector<BallJoint> balls;
   std::vector<int> dof_ball;       ///< per movable joint: its BallJoint, or -1
@@ -205,8 +206,9 @@ void createBallJoint(OdeWorld& world, const RobotModel& model, int last_joint,
 /// Joint angles and rates of every ball joint from its bodies (before any link pose is read).
 void readBallJoints(OdeWorld& world);
 
-/// Sets each ball joint's motor axes (the reciprocal basis of its joint axes) and velocity
-/// targets (gain x error, within the joints' speeds) and force limits (the joints' efforts).
+/// Sets each ball joint's motor axes (the reciprocal basis of its joint axes as of the last
+/// readBallJoints) and velocity targets (gain x error, within the joints' speeds) and force limits
+/// (the joints' efforts).
 void commandBallJoints(OdeWorld& world, const SimConfig& config, const Eigen::VectorXd& q_ref);
 
 /// Adds this step's contact joints: every sole point against the environment, free objects

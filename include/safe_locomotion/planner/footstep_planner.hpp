@@ -71,7 +71,9 @@ class FootstepPlanner {
     std::uint32_t node;
   };
 
-  double heuristic(const Node& node, const FootPose2D& pose, const FootPose2D& other, const GoalStance& goal) const;
+  /// h of a node; `exact` (when given) is false where h is the lattice search's frontier bound.
+  double heuristic(const Node& node, const FootPose2D& pose, const FootPose2D& other, const GoalStance& goal,
+                   bool* exact = nullptr) const;
   /// Exact pose of a node: the real start foot for the roots, the lattice pose otherwise.
   FootPose2D poseOf(const Node& node) const {
     return node.root ? start_feet_[static_cast<std::size_t>(node.state.leg)] : graph_->pose(node.state);

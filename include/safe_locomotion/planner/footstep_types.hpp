@@ -73,6 +73,7 @@ struct PlanStatistics {
   std::uint32_t generated{0};         ///< successors generated
   std::uint32_t reopened{0};          ///< closed nodes reopened with a lower g
   std::uint32_t sole_queries{0};      ///< foothold evaluations not served by the cache
+  std::uint32_t lattice_settled{0};   ///< nodes the heuristic's lattice search has settled for this goal so far
   double path_cost{0.0};              ///< g of the goal (or best) node, Eq. 9 [-]
   double suboptimality_bound{1.0};    ///< cost <= bound * optimal; infinity when no bound is known
   std::string heuristic;              ///< heuristic mode

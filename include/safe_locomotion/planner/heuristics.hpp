@@ -72,21 +72,26 @@ class DijkstraHeuristic {
   /// Lower bound of the whole remaining cost of a lattice state (its foot's cell, heading and leg)
   /// from the backward search over the lattice [-]: exact where it settled the state, else the
   /// bound its frontier gives; infinity when no goal is reachable.
-  double latticeCostToGo(const LatticeState& state) const {
+  double latticeCostToGo(const LatticeState& state, bool* settled = nullptr) const {
+    if (settled != nullptr) *settled = false;
     if (state.ix < 0 || state.iy < 0 || state.ix >= fine_x_ || state.iy >= fine_y_) {
       return std::numeric_limits<double>::infinity();
     }
     if (lattice_to_go_.empty()) return 0.0;
     const std::size_t cx = static_cast<std::size_t>(state.ix / lm_), cy = static_cast<std::size_t>(state.iy / lm_);
     const std::size_t node = latticeNode(static_cast<int>(cx), static_cast<int>(cy), state.heading / heading_group_, state.leg);
-    if (lattice_done_[node]) return lattice_to_go_[node];
+    if (lattice_done_[node]) {
+      if (settled != nullptr) *settled = true;
+      return lattice_to_go_[node];
+    }
     // Not settled: H + hs >= the frontier's key (a state the start cannot reach needs no bound).
     return std::max(0.0f, frontier_ - cell_start_[cy * static_cast<std::size_t>(lsize_x_) + cx]);
   }
   /// True when the lattice search settled the state (latticeCostToGo() is then exact).
   bool latticeSettled(const LatticeState& state) const {
-    if (lattice_to_go_.empty() || state.ix < 0 || state.iy < 0 || state.ix >= fine_x_ || state.iy >= fine_y_) return false;
-    return lattice_done_[latticeNode(state.ix / lm_, state.iy / lm_, state.heading / heading_group_, state.leg)];
+    bool settled = false;
+    latticeCostToGo(state, &settled);
+    return settled;
   }
 
   /// h of a node: the largest of stepsToGo + safetyCostToGo, combinedCostToGo, and the two feet's
@@ -98,17 +103,19 @@ class DijkstraHeuristic {
   }
   /// h of a lattice node [-]: latticeCostToGo() where the lattice search settled the node (exact,
   /// nearly always the tightest), else the larger of its frontier bound and value().
-  double value(const LatticeState& state, const FootPose2D& foot, const FootPose2D& other) const {
-    const double lattice = latticeCostToGo(state);
-    if (latticeSettled(state)) return lattice;
+  /// `exact`, when given, tells whether the lattice search had settled the state.
+  double value(const LatticeState& state, const FootPose2D& foot, const FootPose2D& other,
+               bool* exact = nullptr) const {
+    bool settled = false;
+    const double lattice = latticeCostToGo(state, &settled);
+    if (exact != nullptr) *exact = settled;
+    if (settled) return lattice;
     return std::max(value(state.leg, foot, other), lattice);
   }
   /// True when the lattice search reached its stop (not cut short by its budget).
   bool latticeComplete() const { return lattice_complete_ && !lattice_to_go_.empty(); }
   /// Lattice nodes the search has settled so far.
-  std::size_t latticeSettledCount() const {
-    return static_cast<std::size_t>(std::count(lattice_done_.begin(), lattice_done_.end(), true));
-  }
+  std::size_t latticeSettledCount() const { return settled_count_; }
 
   /// Number of coarse lattice nodes of the last build (cells x heading groups x legs).
   std::size_t latticeNodeCount() const { return lattice_to_go_.size(); }
@@ -184,6 +191,7 @@ class DijkstraHeuristic {
   int coarse_reach_{0};                   ///< largest |dx|, |dy| of a coarse step [lattice cells]
   std::vector<float> lattice_to_go_;      ///< per coarse lattice node: H with landing cost 1 + w_s * s
   std::vector<bool> lattice_done_;        ///< settled nodes: lattice_to_go_ is exact there
+  std::size_t settled_count_{0};          ///< set bits of lattice_done_
   std::vector<std::pair<float, std::uint32_t>> heap_;  ///< the search's queue: (H + hs, node), min first
   std::vector<float> cell_start_;         ///< per lattice cell: hs, bound of the cost from the start to land there
   float frontier_{0.0f};                  ///< least key left in the queue when the search stopped
