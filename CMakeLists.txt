@@ -72,10 +72,14 @@ generate_dynamic_reconfigure_options(cfg/FootstepPlanner.cfg)
 catkin_package(
   INCLUDE_DIRS include
   LIBRARIES
-    ${PROJECT_NAME}_safety
+    ${PROJECT_NAME}_common
+    ${PROJECT_NAME}_robot
     ${PROJECT_NAME}_scenario
+    ${PROJECT_NAME}_safety
     ${PROJECT_NAME}_terrain
     ${PROJECT_NAME}_planner
+    ${PROJECT_NAME}_control
+    ${PROJECT_NAME}_sim
   CATKIN_DEPENDS
     actionlib actionlib_msgs diagnostic_msgs diagnostic_updater dynamic_reconfigure geometry_msgs message_runtime roscpp rosgraph_msgs roslib sensor_msgs std_msgs tf2
     tf2_eigen tf2_geometry_msgs tf2_ros visualization_msgs
@@ -85,6 +89,8 @@ catkin_package(
 set(CORE_INCLUDE_DIRS include ${EIGEN3_INCLUDE_DIR})
 
 # One file per module: the ROS-free core library, its gtests, and its benchmark.
+include(cmake/common.cmake)
+include(cmake/robot.cmake)
 include(cmake/scenario.cmake)
 include(cmake/safety.cmake)
 include(cmake/terrain.cmake)

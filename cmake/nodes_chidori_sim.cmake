@@ -1,7 +1,7 @@
 # chidori_sim: ROS driver of the ODE simulation (wrapper class and node main).
 add_library(${PROJECT_NAME}_sim_ros
   src/ros/chidori_sim_ros.cpp
-  src/ros/walking_action_server.cpp
+  src/ros/controller_host_ros.cpp
 )
 add_dependencies(${PROJECT_NAME}_sim_ros ${${PROJECT_NAME}_EXPORTED_TARGETS} ${catkin_EXPORTED_TARGETS})
 target_link_libraries(${PROJECT_NAME}_sim_ros ${PROJECT_NAME}_sim ${PROJECT_NAME}_control ${catkin_LIBRARIES})

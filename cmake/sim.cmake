@@ -1,7 +1,6 @@
 # ODE simulation of CHIDORI (robot from urdf/chidori.urdf, world from config/worlds/*.yaml),
 # F/T sensors, IMU and ray-cast RGBD cameras: ROS-free.
 pkg_check_modules(ODE REQUIRED ode)
-pkg_check_modules(URDFDOM REQUIRED urdfdom)
 find_package(Threads REQUIRED)  # camera frames render on a worker thread
 
 add_library(${PROJECT_NAME}_sim
@@ -11,14 +10,14 @@ add_library(${PROJECT_NAME}_sim
   src/sim/environment_builder.cpp
   src/sim/ray_cast_camera.cpp
   src/sim/robot_builder.cpp
-  src/sim/robot_model.cpp
   src/sim/sim_config.cpp
+  src/sim/simulated_robot.cpp
   src/sim/simulator.cpp
 )
 target_include_directories(${PROJECT_NAME}_sim PUBLIC ${CORE_INCLUDE_DIRS})
-target_include_directories(${PROJECT_NAME}_sim SYSTEM PRIVATE ${ODE_INCLUDE_DIRS} ${URDFDOM_INCLUDE_DIRS})
+target_include_directories(${PROJECT_NAME}_sim SYSTEM PRIVATE ${ODE_INCLUDE_DIRS})
 target_compile_definitions(${PROJECT_NAME}_sim PRIVATE dDOUBLE)
-target_link_libraries(${PROJECT_NAME}_sim PUBLIC ${PROJECT_NAME}_scenario yaml-cpp PRIVATE ${ODE_LIBRARIES} ${URDFDOM_LIBRARIES} Threads::Threads)
+target_link_libraries(${PROJECT_NAME}_sim PUBLIC ${PROJECT_NAME}_robot ${PROJECT_NAME}_scenario yaml-cpp PRIVATE ${ODE_LIBRARIES} Threads::Threads)
 
 if(CATKIN_ENABLE_TESTING)
   foreach(sim_test test_robot_model test_contact_model test_sim_config test_camera test_standing test_stiffness

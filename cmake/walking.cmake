@@ -1,16 +1,21 @@
-# Walking and stance control in simulation: the control library's WalkingController hosted in the
-# sim library's per-step hook (ROS-free gtests; run from the package root).
+# Walking and stance control in simulation: the controller host driving the simulated robot through
+# the robot interface, with one shared rig (test/support) for the tests and the bench. ROS-free;
+# run from the package root.
+add_library(${PROJECT_NAME}_test_support STATIC test/support/walking_rig.cpp)
+target_include_directories(${PROJECT_NAME}_test_support PUBLIC test/support)
+target_link_libraries(${PROJECT_NAME}_test_support PUBLIC ${PROJECT_NAME}_control ${PROJECT_NAME}_sim)
+
 if(CATKIN_ENABLE_TESTING)
   catkin_add_gtest(test_walking_controller test/walking/test_walking_controller.cpp WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
   target_link_libraries(test_walking_controller ${PROJECT_NAME}_control)
   foreach(name walking_flat walking_block stance)
     catkin_add_gtest(test_${name} test/walking/test_${name}.cpp WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
-    target_link_libraries(test_${name} ${PROJECT_NAME}_control ${PROJECT_NAME}_sim)
+    target_link_libraries(test_${name} ${PROJECT_NAME}_test_support)
   endforeach()
 endif()
 
 # Benchmark (plain executable; run from the package root of a Release build): walking speed, sole
-# error and controller cost per tick in simulation.
+# error, estimate error and the controller host's cost per tick in simulation.
 add_executable(walking_bench bench/walking_bench.cpp)
-target_link_libraries(walking_bench ${PROJECT_NAME}_control ${PROJECT_NAME}_sim)
+target_link_libraries(walking_bench ${PROJECT_NAME}_test_support)
 install(TARGETS walking_bench RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})

@@ -13,6 +13,11 @@ joint_cfm: 1.0e-9               # constraint force mixing of the robot's joints 
 servo_gain: 300.0               # position servo: commanded joint velocity = gain * error [1/s]
 ball_joints: true               # hip yaw+roll+pitch (perpendicular axes through one point) as one ODE ball
                                 # joint with a 3-axis motor (both hips: 12 constraint rows and 2 bodies fewer)
+stiction_time: 0.02             # a touching sole point is pulled back to where it touched down within this
+                                # time [s] (rubber does not creep; quickstep's unconverged friction would,
+                                # ~1 mm per step at 20 iterations); 0 = off
+stiction_slip: 0.005            # a sole point farther than this from its touch-down point has slipped and
+                                # is re-anchored where it is [m]
 universal_joints: true          # the ankles' pitch+roll (axes meet at right angles) as one ODE universal
                                 # joint each (and the hips' roll+pitch when ball_joints is off)
 start_clearance: 0.0005         # soles start this far above the floor [m]

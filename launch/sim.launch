@@ -12,6 +12,8 @@
   <param name="/use_sim_time" value="true"/>
   <param name="robot_description" textfile="$(find safe_locomotion)/urdf/chidori.urdf"/>
 
+  <!-- The links' frames from joint_states and the one robot description. -->
+  <node pkg="robot_state_publisher" type="robot_state_publisher" name="robot_state_publisher"/>
   <node pkg="safe_locomotion" type="chidori_sim" name="chidori_sim" output="screen" required="true">
     <param name="urdf" value="$(find safe_locomotion)/urdf/chidori.urdf"/>
     <param name="robot_config" value="$(find safe_locomotion)/config/chidori_robot.yaml"/>

@@ -1,8 +1,5 @@
 #include "safe_locomotion/control/leg_geometry.hpp"
 
-#include "safe_locomotion/common/text_file.hpp"
-
-#include <urdf_parser/urdf_parser.h>
 
 #include <algorithm>
 #include <cmath>
@@ -18,7 +15,6 @@ const char* const kJointSuffixes[kLegJoints] = {"hip_yaw_joint",    "hip_roll_jo
 
 std::string prefix(Leg side) { return side == Leg::kLeft ? "l_" : "r_"; }
 
-Eigen::Vector3d toEigen(const urdf::Vector3& v) { return {v.x, v.y, v.z}; }
 
 }  // namespace
 
@@ -58,22 +54,22 @@ LegGeometry defaultLegGeometry(Leg side) {
   return g;
 }
 
-LegGeometry legGeometryFromUrdfString(const std::string& urdf_xml, Leg side, const LegUrdfNames& names) {
-  const urdf::ModelInterfaceSharedPtr model = urdf::parseURDF(urdf_xml);
-  if (!model) throw LegGeometryError("legGeometryFromUrdf: the URDF could not be parsed");
+LegGeometry legGeometryFromModel(const robot::RobotModel& model, Leg side, const LegUrdfNames& names) {
   const std::string sole_name = names.sole_link.empty() ? prefix(side) + "sole" : names.sole_link;
-  if (!model->getLink(names.waist_link))
-    throw LegGeometryError("legGeometryFromUrdf: no link '" + names.waist_link + "'");
-  urdf::LinkConstSharedPtr link = model->getLink(sole_name);
-  if (!link) throw LegGeometryError("legGeometryFromUrdf: no link '" + sole_name + "'");
+  const int waist = model.linkIndex(names.waist_link);
+  if (waist < 0) throw LegGeometryError("legGeometryFromModel: no link '" + names.waist_link + "'");
+  int link = model.linkIndex(sole_name);
+  if (link < 0) throw LegGeometryError("legGeometryFromModel: no link '" + sole_name + "'");
 
   // Joints from the sole up to the waist, then reversed into chain order.
-  std::vector<urdf::JointConstSharedPtr> chain;
-  while (link->name != names.waist_link) {
-    if (!link->parent_joint)
-      throw LegGeometryError("legGeometryFromUrdf: '" + sole_name + "' is not below '" + names.waist_link + "'");
-    chain.push_back(link->parent_joint);
-    link = model->getLink(link->parent_joint->parent_link_name);
+  std::vector<const robot::JointInfo*> chain;
+  while (link != waist) {
+    const int parent_joint = model.links()[static_cast<std::size_t>(link)].parent_joint;
+    if (parent_joint < 0)
+      throw LegGeometryError("legGeometryFromModel: '" + sole_name + "' is not below '" + names.waist_link + "'");
+    const robot::JointInfo& joint = model.joints()[static_cast<std::size_t>(parent_joint)];
+    chain.push_back(&joint);
+    link = joint.parent_link;
   }
   std::reverse(chain.begin(), chain.end());
 
@@ -86,34 +82,30 @@ LegGeometry legGeometryFromUrdfString(const std::string& urdf_xml, Leg side, con
   std::array<Eigen::Vector3d, kLegJoints + 1> offsets;
   Eigen::Vector3d accumulated = Eigen::Vector3d::Zero();
   int revolute = 0;
-  for (const urdf::JointConstSharedPtr& joint : chain) {
-    const urdf::Pose& origin = joint->parent_to_joint_origin_transform;
-    const urdf::Rotation& r = origin.rotation;
-    if (std::abs(std::abs(r.w) - 1.0) > 1e-9 || std::hypot(r.x, r.y, r.z) > 1e-6)
-      throw LegGeometryError("legGeometryFromUrdf: joint '" + joint->name +
+  for (const robot::JointInfo* joint : chain) {
+    if ((joint->origin.linear() - Eigen::Matrix3d::Identity()).cwiseAbs().maxCoeff() > 1e-6)
+      throw LegGeometryError("legGeometryFromModel: joint '" + joint->name +
                              "' has a rotated origin; only rpy = 0 along the leg is supported");
-    accumulated += toEigen(origin.position);
-    if (joint->type == urdf::Joint::FIXED) continue;
-    if (joint->type != urdf::Joint::REVOLUTE || revolute >= kLegJoints)
-      throw LegGeometryError("legGeometryFromUrdf: joint '" + joint->name +
-                             "' is not one of six revolute leg joints (continuous, prismatic, extra joint?)");
-    const Eigen::Vector3d axis = toEigen(joint->axis);
-    if ((axis - kAxes[static_cast<std::size_t>(revolute)]).norm() > 1e-6) {
+    accumulated += joint->origin.translation();
+    if (joint->type == robot::JointInfo::Type::kFixed) continue;
+    if (joint->type != robot::JointInfo::Type::kRevolute || revolute >= kLegJoints)
+      throw LegGeometryError("legGeometryFromModel: joint '" + joint->name +
+                             "' is not one of six revolute leg joints (prismatic, extra joint?)");
+    if ((joint->axis - kAxes[static_cast<std::size_t>(revolute)]).norm() > 1e-6) {
       std::ostringstream message;
-      message << "legGeometryFromUrdf: joint '" << joint->name << "' (leg joint " << revolute
-              << ") has axis (" << axis.transpose() << "), expected +" << kAxisNames[revolute];
+      message << "legGeometryFromModel: joint '" << joint->name << "' (leg joint " << revolute
+              << ") has axis (" << joint->axis.transpose() << "), expected +" << kAxisNames[revolute];
       throw LegGeometryError(message.str());
     }
-    if (!joint->limits) throw LegGeometryError("legGeometryFromUrdf: joint '" + joint->name + "' has no limits");
-    g.lower(revolute) = joint->limits->lower;
-    g.upper(revolute) = joint->limits->upper;
+    g.lower(revolute) = joint->lower;
+    g.upper(revolute) = joint->upper;
     g.joint_names[static_cast<std::size_t>(revolute)] = joint->name;
     offsets[static_cast<std::size_t>(revolute)] = accumulated;
     accumulated.setZero();
     ++revolute;
   }
   if (revolute != kLegJoints)
-    throw LegGeometryError("legGeometryFromUrdf: found " + std::to_string(revolute) +
+    throw LegGeometryError("legGeometryFromModel: found " + std::to_string(revolute) +
                            " revolute joints between '" + names.waist_link + "' and '" + sole_name + "', expected 6");
   offsets[kLegJoints] = accumulated;
   g.hip_offset = offsets[0];
@@ -123,14 +115,24 @@ LegGeometry legGeometryFromUrdfString(const std::string& urdf_xml, Leg side, con
   g.shank = offsets[4];
   g.ankle_pitch_to_roll = offsets[5];
   g.ankle_to_sole = offsets[6];
-  if (std::string error = validate(g); !error.empty()) throw LegGeometryError("legGeometryFromUrdf: " + error);
+  if (std::string error = validate(g); !error.empty()) throw LegGeometryError("legGeometryFromModel: " + error);
   return g;
 }
 
+LegGeometry legGeometryFromUrdfString(const std::string& urdf_xml, Leg side, const LegUrdfNames& names) {
+  try {
+    return legGeometryFromModel(robot::RobotModel::fromString(urdf_xml), side, names);
+  } catch (const robot::RobotModelError& e) {
+    throw LegGeometryError(std::string("legGeometryFromUrdf: ") + e.what());
+  }
+}
+
 LegGeometry legGeometryFromUrdf(const std::string& urdf_path, Leg side, const LegUrdfNames& names) {
-  const std::optional<std::string> text = readWholeFile(urdf_path);
-  if (!text) throw LegGeometryError("legGeometryFromUrdf: cannot open '" + urdf_path + "'");
-  return legGeometryFromUrdfString(*text, side, names);
+  try {
+    return legGeometryFromModel(robot::RobotModel::fromFile(urdf_path), side, names);
+  } catch (const robot::RobotModelError& e) {
+    throw LegGeometryError(std::string("legGeometryFromUrdf: ") + e.what());
+  }
 }
 
 }  // namespace safe_locomotion::control

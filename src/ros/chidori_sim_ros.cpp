@@ -63,13 +63,19 @@ ChidoriSimRos::ChidoriSimRos(ros::NodeHandle nh, ros::NodeHandle private_nh)
   publishStaticTransforms();
   publishClock();
   publishState();
-  // The walking / stance controller (execute_footsteps, stance_command, zmp, support_polygon); by
-  // default hosted when ~walking_config is given. It then owns the leg joints' references.
+  // The controller host (execute_footsteps, stance_command, zmp, support_polygon, odom -> base_link);
+  // by default hosted when ~walking_config is given. It then owns the joint references.
   bool walking = false;
   private_nh_.param("walking_controller", walking, private_nh_.hasParam("walking_config"));
   if (walking) {
-    walking_ = std::make_unique<WalkingActionServer>(nh_, private_nh_, *this, urdf_path_, map_frame_, odom_frame_);
-    if (!walking_->configured()) return;
+    robot_ = std::make_unique<sim::SimulatedRobot>(*sim_, [this] { host_->tick(); });
+    host_ = std::make_unique<ControllerHostRos>(nh_, private_nh_, description_, *robot_, sim_->config().time_step);
+    if (!host_->configured()) return;
+    // The localisation prior: the simulator's soles when the controller starts.
+    host_->host().setInitialSoles([this] {
+      return std::array<Eigen::Isometry3d, 2>{sim_->linkPose(description_.forceSensor(Leg::kLeft).sole_frame),
+                                              sim_->linkPose(description_.forceSensor(Leg::kRight).sole_frame)};
+    });
   }
   configured_ = true;
   ROS_INFO_STREAM_NAMED("chidori_sim", "chidori_sim: world '" << sim_->scenario().name << "', "
@@ -116,14 +122,15 @@ bool ChidoriSimRos::loadParams() {
   }
   if (seed < -1) return fail("~seed must be >= 0 (or -1: the sim config's)");
   try {
+    description_ = robot::loadRobotDescription(urdf_path_, robot_config_path_);
     sim::SimConfig config;
-    if (!robot_config_path_.empty()) sim::loadRobotConfig(robot_config_path_, config.robot);
+    config.robot = description_.hardware;
     if (!sim_config_path_.empty()) sim::loadSimConfig(sim_config_path_, config);
     if (seed >= 0) config.seed = static_cast<std::uint32_t>(seed);
     scenario::Scenario scenario;
     std::string error;
     if (!loadWorld(world_path_, scenario, error)) return fail(error);
-    sim_ = std::make_unique<sim::Simulator>(sim::RobotModel::fromFile(urdf_path_), config, std::move(scenario));
+    sim_ = std::make_unique<sim::Simulator>(description_.model, config, std::move(scenario));
   } catch (const std::exception& e) {
     return fail(e.what());
   }
@@ -161,17 +168,12 @@ void ChidoriSimRos::advertise() {
 }
 
 void ChidoriSimRos::publishStaticTransforms() {
-  // map -> odom is the identity (odometry is ground truth); fixed URDF joints never move.
-  std::vector<geometry_msgs::TransformStamped> transforms;
-  const ros::Time stamp(sim_->time());
-  transforms.push_back(transformMsg(Eigen::Isometry3d::Identity(), map_frame_, odom_frame_, stamp));
-  const sim::RobotModel& model = sim_->model();
-  for (const sim::JointInfo& joint : model.joints()) {
-    if (joint.type != sim::JointInfo::Type::kFixed) continue;
-    transforms.push_back(transformMsg(joint.origin, model.links()[joint.parent_link].name,
-                                      model.links()[joint.child_link].name, stamp));
-  }
-  static_broadcaster_.sendTransform(transforms);
+  // Without a hosted controller nothing estimates odometry: map -> odom is the identity and
+  // odom -> base_link the simulator's truth (publishState). The links' frames come from
+  // robot_state_publisher.
+  if (host_) return;
+  static_broadcaster_.sendTransform(
+      transformMsg(Eigen::Isometry3d::Identity(), map_frame_, odom_frame_, ros::Time(sim_->time())));
 }
 
 void ChidoriSimRos::run() {
@@ -221,7 +223,7 @@ void ChidoriSimRos::stepOnce() {
     diagnostics_.update();
   }
   publishCameras();
-  for (const auto& callback : step_callbacks_) callback(*sim_);
+  if (host_) host_->afterTick();
   if (sim_->fallen() && !fallen_published_) {
     std_msgs::Bool fallen;
     fallen.data = true;
@@ -248,22 +250,16 @@ void ChidoriSimRos::publishState() {
   joints.velocity.assign(state.dq.data(), state.dq.data() + state.dq.size());
   joint_state_pub_.publish(joints);
 
-  // odom -> base_link from the ground truth; each movable joint from its measured position.
-  std::vector<geometry_msgs::TransformStamped> transforms;
-  transforms.push_back(transformMsg(sim_->linkPose(model.links()[0].name), odom_frame_, model.links()[0].name, stamp));
-  for (const sim::JointInfo& joint : model.joints()) {
-    if (joint.type == sim::JointInfo::Type::kFixed) continue;
-    Eigen::Isometry3d motion = Eigen::Isometry3d::Identity();
-    const double q = state.q[joint.dof_index];
-    if (joint.type == sim::JointInfo::Type::kRevolute) {
-      motion.linear() = Eigen::AngleAxisd(q, joint.axis).toRotationMatrix();
-    } else {
-      motion.translation() = q * joint.axis;
-    }
-    transforms.push_back(transformMsg(joint.origin * motion, model.links()[joint.parent_link].name,
-                                      model.links()[joint.child_link].name, stamp));
+  // With a hosted controller, odom -> base_link is its estimate and map -> odom the perfect
+  // localisation that puts base_link where the simulator has it; without one, odom is the truth.
+  const std::string& base = description_.hardware.root_link;
+  const Eigen::Isometry3d truth = sim_->linkPose(base);
+  if (!host_) {
+    tf_broadcaster_.sendTransform(transformMsg(truth, odom_frame_, base, stamp));
+  } else if (host_->host().estimate().valid) {
+    tf_broadcaster_.sendTransform(
+        transformMsg(truth * host_->host().estimate().base.inverse(), map_frame_, odom_frame_, stamp));
   }
-  tf_broadcaster_.sendTransform(transforms);
 }
 
 void ChidoriSimRos::publishSensors() {

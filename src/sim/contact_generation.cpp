@@ -60,6 +60,34 @@ void insetCorners(std::vector<OdeWorld::SoleHit>& hits, const OdeWorld::Sensor& 
   }
 }
 
+// Stiction of a sole point: an iterative solver leaves the friction rows a little unconverged, so
+// a loaded sole creeps (0.3 mm/s standing, ~1 mm per step at 20 iterations) where rubber on a floor
+// holds. Each touching point remembers where it touched down; the contact's tangential rows then ask
+// for the velocity that brings it back within `time` (still bounded by mu N, so a real slip slides;
+// one beyond `slip` re-anchors where the point is).
+void applyStiction(OdeWorld::SoleHit& hit, OdeWorld::Sensor& sensor, const SimConfig& config) {
+  const std::size_t k = static_cast<std::size_t>(hit.point);
+  const Eigen::Vector3d p = toEigen3(dGeomGetPosition(sensor.points[k]));
+  const Eigen::Vector3d n = toEigen3(hit.contact.geom.normal);
+  Eigen::Vector3d d = p - sensor.anchor[k];
+  d -= d.dot(n) * n;
+  if (sensor.anchor_env[k] != hit.env || d.norm() > config.stiction_slip) {
+    sensor.anchor[k] = p;
+    sensor.anchor_env[k] = hit.env;
+    d.setZero();
+  }
+  // Friction directions: t1 along the world x projected on the contact plane (y if x is the normal),
+  // t2 = n x t1 as ODE builds it.
+  Eigen::Vector3d t1 = Eigen::Vector3d::UnitX() - n.x() * n;
+  if (t1.norm() < 1e-3) t1 = Eigen::Vector3d::UnitY() - n.y() * n;
+  t1.normalize();
+  const Eigen::Vector3d t2 = n.cross(t1);
+  hit.contact.surface.mode |= dContactFDir1 | dContactMotion1 | dContactMotion2;
+  for (int i = 0; i < 3; ++i) hit.contact.fdir1[i] = t1[i];
+  hit.contact.surface.motion1 = -d.dot(t1) / config.stiction_time;
+  hit.contact.surface.motion2 = -d.dot(t2) / config.stiction_time;
+}
+
 }  // namespace
 
 void generateContacts(OdeWorld& world, const SimConfig& config) {
@@ -109,7 +137,14 @@ void generateContacts(OdeWorld& world, const SimConfig& config) {
     const bool reduce = config.contact_reduction && wholeSoleOnOneFace(world.sole_hits, points.size()) &&
                         world.corner_points < static_cast<int>(points.size());
     if (reduce) insetCorners(world.sole_hits, world.sensors[s], world.corner_inset);
+    OdeWorld::Sensor& sensor = world.sensors[s];
+    if (sensor.anchor.size() != points.size()) {
+      sensor.anchor.assign(points.size(), Eigen::Vector3d::Zero());
+      sensor.anchor_env.assign(points.size(), -1);
+    }
+    sensor.hit.assign(points.size(), false);
     for (OdeWorld::SoleHit& hit : world.sole_hits) {
+      sensor.hit[static_cast<std::size_t>(hit.point)] = true;
       if (reduce && !world.sensors[s].corner[hit.point]) continue;
       const int material = world.env[hit.env].material;
       const SoftConstraint& soft = reduce ? world.sole_soft_corners[material] : world.sole_soft[material];
@@ -117,9 +152,12 @@ void generateContacts(OdeWorld& world, const SimConfig& config) {
       hit.contact.surface.mu = world.sole_mu[material];
       hit.contact.surface.soft_erp = soft.erp;
       hit.contact.surface.soft_cfm = soft.cfm;
+      if (config.stiction_time > 0.0) applyStiction(hit, sensor, config);
       dJointID c = dJointCreateContact(world.world, world.contacts, &hit.contact);
       dJointAttach(c, dGeomGetBody(hit.contact.geom.g1), dGeomGetBody(hit.contact.geom.g2));
     }
+    for (std::size_t k = 0; k < points.size(); ++k)
+      if (!sensor.hit[k]) sensor.anchor_env[k] = -1;  // lifted: the next touch-down anchors anew
     world.touching[s] = touching;
   }
   // Free objects against everything else (the list of free objects is precomputed: most scenes

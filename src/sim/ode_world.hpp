@@ -113,6 +113,10 @@ struct OdeWorld {
     std::vector<bool> corner;  ///< per point: a corner of the grid (carries the sole when reduced)
     std::vector<int> side_x;   ///< per point: -1, 0 or +1, its side of the sole along x
     std::vector<int> side_y;   ///< per point: along y
+    /// Stiction: where each point first touched its geom (world) and which geom (-1: none).
+    std::vector<Eigen::Vector3d> anchor;
+    std::vector<int> anchor_env;
+    std::vector<bool> hit;  ///< scratch: the point touches something this step
   };
   std::vector<Sensor> sensors;
   std::vector<dJointFeedback> feedback;  ///< sized once: ODE keeps pointers into it

@@ -20,7 +20,7 @@ std::string writeTemp(const std::string& name, const std::string& text) {
 
 TEST(SimConfig, ShippedFilesMatchTheDefaults) {
   SimConfig loaded;
-  loadRobotConfig("config/chidori_robot.yaml", loaded.robot);
+  robot::loadRobotHardware("config/chidori_robot.yaml", loaded.robot);
   loadSimConfig("config/chidori_sim.yaml", loaded);
   const SimConfig d;
   EXPECT_EQ(loaded.time_step, d.time_step);
@@ -89,8 +89,8 @@ TEST(SimConfig, BadFilesAreErrorsAndChangeNothing) {
   }
   SimConfig config;
   EXPECT_THROW(loadSimConfig("no/such/file.yaml", config), ConfigError);
-  EXPECT_THROW(loadRobotConfig(writeTemp("robot_bad.yaml", "sole: {grid_x: two}\n"), config.robot), ConfigError);
-  EXPECT_THROW(loadRobotConfig(writeTemp("robot_bad2.yaml", "force_sensors: [{name: x}]\n"), config.robot),
+  EXPECT_THROW(robot::loadRobotHardware(writeTemp("robot_bad.yaml", "sole: {grid_x: two}\n"), config.robot), ConfigError);
+  EXPECT_THROW(robot::loadRobotHardware(writeTemp("robot_bad2.yaml", "force_sensors: [{name: x}]\n"), config.robot),
                ConfigError);
 }
 

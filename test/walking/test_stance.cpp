@@ -2,7 +2,7 @@
 // left foot, the right foot lifts 5 cm, holds 10 s and comes back down, the COG returns between the
 // feet. No fall, and the measured ZMP (from the F/T sensors) stays inside the support polygon all the
 // time, inside the left sole alone while the right foot is up.
-#include "walking_sim_util.hpp"
+#include "walking_rig.hpp"
 
 #include <gtest/gtest.h>
 
@@ -17,9 +17,10 @@ constexpr double kHoldTime = 10.0;  // [s]
 
 TEST(Stance, CogOntoOneFootLiftHoldAndReturn) {
   WalkingRig rig(scenario::loadScenario("config/worlds/flat.yaml"));
-  rig.standUp();
+  ASSERT_TRUE(rig.standUp()) << "did not settle to standing";
   ASSERT_FALSE(HasFatalFailure());
-  sc::WalkingController& controller = rig.controller();
+  sc::ControllerHost& host = rig.host();
+  const sc::WalkingController& controller = rig.controller();
   const sc::BodyTarget start = controller.output().target;
   const Eigen::Isometry3d left = start.sole[0], right = start.sole[1];
 
@@ -41,7 +42,8 @@ TEST(Stance, CogOntoOneFootLiftHoldAndReturn) {
     }
   };
   const auto go = [&](const sc::StanceTarget& target, const char* what, double timeout) {
-    ASSERT_EQ(controller.stance(target), "") << what;
+    const Outcome status = host.stance(target);
+    ASSERT_TRUE(status.isOk()) << what << ": " << status.message;
     // Converged: the commanded state equals the target (StanceMode's tolerances).
     ASSERT_TRUE(rig.runUntil(
         [&] {
@@ -79,7 +81,7 @@ TEST(Stance, CogOntoOneFootLiftHoldAndReturn) {
   ASSERT_FALSE(HasFatalFailure());
   right_lifted = false;
   sc::StanceTarget both = over_left;  // double support again, soles held
-  ASSERT_EQ(controller.stance(both), "");
+  ASSERT_TRUE(host.stance(both).isOk());
   rig.sim().run(0.3);
 
   sc::StanceTarget back;
@@ -87,7 +89,7 @@ TEST(Stance, CogOntoOneFootLiftHoldAndReturn) {
   go(back, "COG back between the feet", 10.0);
   ASSERT_FALSE(HasFatalFailure());
   rig.sim().run(0.5);
-  EXPECT_EQ(controller.endStance(), "");
+  EXPECT_TRUE(host.endStance().isOk());
   EXPECT_EQ(controller.mode(), sc::ControllerMode::kStanding);
 
   EXPECT_FALSE(rig.sim().fallen());

@@ -1,7 +1,7 @@
 // Stepping onto a fixed 0.08 m block and off it again (the block built in code on the flat world):
 // no fall, every sole lands within 2 cm and 3 degrees of its footstep, on top of the block when the
 // footstep is there, measured on the simulated sole.
-#include "walking_sim_util.hpp"
+#include "walking_rig.hpp"
 
 #include <gtest/gtest.h>
 
@@ -35,7 +35,7 @@ scenario::Scenario blockScenario() {
 
 TEST(WalkingBlock, StepsOntoABlockAndOffIt) {
   WalkingRig rig(blockScenario());
-  rig.standUp();
+  ASSERT_TRUE(rig.standUp()) << "did not settle to standing";
   ASSERT_FALSE(HasFatalFailure());
   const std::vector<sc::Footstep> steps{{sc::Leg::kRight, sole(0.2, -0.1)},
                                         {sc::Leg::kLeft, sole(0.45, 0.1, kBlockHeight)},
@@ -47,16 +47,17 @@ TEST(WalkingBlock, StepsOntoABlockAndOffIt) {
     highest_sole = std::max(highest_sole, std::min(rig.sim().linkPose("l_sole").translation().z(),
                                                    rig.sim().linkPose("r_sole").translation().z()));
   };
-  ASSERT_TRUE(rig.walk(steps)) << "fell or timed out at t=" << rig.sim().time();
+  ASSERT_TRUE(rig.walk(steps)) << rig.lastOutcome().status.message << " at t=" << rig.sim().time();
   ASSERT_TRUE(rig.runUntil([&] { return rig.controller().atRest(); }, 3.0)) << "no rest";
-  const std::vector<sc::StepResult>& results = rig.controller().stepResults();
+  const std::vector<Landing>& results = rig.landings();
   ASSERT_EQ(results.size(), steps.size());
   double worst = 0.0;
-  for (const sc::StepResult& r : results) {
-    worst = std::max(worst, r.position_error);
-    EXPECT_LT(r.position_error, 0.02) << "step " << r.index << ": measured " << r.measured.translation().transpose()
-                                      << " planned " << r.planned.translation().transpose();
-    EXPECT_LT(r.yaw_error, 3.0 * M_PI / 180) << "step " << r.index;
+  for (const Landing& r : results) {
+    worst = std::max(worst, r.error());
+    EXPECT_LT(r.error(), 0.02) << "step " << r.index << ": landed " << r.truth.translation().transpose()
+                               << " planned " << r.planned.translation().transpose();
+    EXPECT_LT(r.yawError(), 3.0 * M_PI / 180) << "step " << r.index;
+    EXPECT_LT(r.estimateError(), 0.01) << "step " << r.index << ": estimated " << r.estimated.translation().transpose();
   }
   // Both feet stood on the block at once (the lower sole was up there), and the robot is back down.
   EXPECT_GT(highest_sole, kBlockHeight - 0.01);

@@ -1,7 +1,7 @@
 // Walking on the flat floor (config/worlds/flat.yaml) with the controller hosted in the simulator:
 // 10 steps forward, 4 sideways, then a 90 degree turn in place. Every sole lands within 2 cm and
 // 3 degrees of its footstep, measured on the simulated sole, and the robot never falls.
-#include "walking_sim_util.hpp"
+#include "walking_rig.hpp"
 
 #include <gtest/gtest.h>
 
@@ -59,34 +59,55 @@ std::vector<sc::Footstep> turn(double x, double y, double total) {
 
 TEST(WalkingFlat, ForwardSidewaysAndTurnLandOnTheFootsteps) {
   WalkingRig rig(scenario::loadScenario("config/worlds/flat.yaml"));
-  rig.standUp();
+  ASSERT_TRUE(rig.standUp()) << "did not settle to standing";
   ASSERT_FALSE(HasFatalFailure());
   const std::vector<Segment> segments{
       {"10 steps forward", forward(10, kStride, 0.0)},
       {"4 steps sideways", sideways(4, 0.1, kStride * 9)},
       {"turn 90 degrees in place", turn(kStride * 9, 0.2, M_PI / 2)},
   };
-  double worst_position = 0.0, worst_yaw = 0.0;
+  double worst_position = 0.0, worst_yaw = 0.0, worst_estimate = 0.0;
   int landed = 0;
   for (const Segment& segment : segments) {
-    ASSERT_TRUE(rig.walk(segment.steps)) << segment.name << ": fell or timed out at t=" << rig.sim().time();
+    ASSERT_TRUE(rig.walk(segment.steps)) << segment.name << ": " << rig.lastOutcome().status.message << " at t=" << rig.sim().time();
     ASSERT_TRUE(rig.runUntil([&] { return rig.controller().atRest(); }, 3.0)) << segment.name << ": no rest";
-    const std::vector<sc::StepResult>& results = rig.controller().stepResults();
+    const std::vector<Landing>& results = rig.landings();
     ASSERT_EQ(results.size(), segment.steps.size()) << segment.name;
-    for (const sc::StepResult& r : results) {
-      EXPECT_LT(r.position_error, kMaxPositionError)
-          << segment.name << " step " << r.index << ": measured " << r.measured.translation().transpose()
+    for (const Landing& r : results) {
+      EXPECT_LT(r.error(), kMaxPositionError)
+          << segment.name << " step " << r.index << ": landed " << r.truth.translation().transpose()
           << " planned " << r.planned.translation().transpose();
-      EXPECT_LT(r.yaw_error, kMaxYawError) << segment.name << " step " << r.index;
-      worst_position = std::max(worst_position, r.position_error);
-      worst_yaw = std::max(worst_yaw, r.yaw_error);
+      EXPECT_LT(r.yawError(), kMaxYawError) << segment.name << " step " << r.index;
+      worst_position = std::max(worst_position, r.error());
+      worst_yaw = std::max(worst_yaw, r.yawError());
+      worst_estimate = std::max(worst_estimate, r.estimateError());
       ++landed;
     }
     EXPECT_FALSE(rig.sim().fallen()) << segment.name;
   }
   EXPECT_EQ(landed, 20);
   std::cout << "worst sole error over " << landed << " steps: " << worst_position * 1000 << " mm, "
-            << worst_yaw * 180 / M_PI << " deg\n";
+            << worst_yaw * 180 / M_PI << " deg; worst estimate error " << worst_estimate * 1000 << " mm\n";
+}
+
+// The estimate (stance-foot anchor, leg kinematics, IMU tilt) against the simulator's truth over a
+// 20-step walk: drift of at most 1 cm per metre walked, at the soles and the waist.
+TEST(WalkingFlat, StateEstimateDriftsLessThanOneCentimetrePerMetre) {
+  WalkingRig rig(scenario::loadScenario("config/worlds/flat.yaml"));
+  ASSERT_TRUE(rig.standUp()) << "did not settle to standing";
+  ASSERT_FALSE(HasFatalFailure());
+  const std::vector<sc::Footstep> steps = forward(20, 0.1, 0.0);
+  const Eigen::Vector3d start = rig.sim().linkPose("base_link").translation();
+  ASSERT_TRUE(rig.walk(steps)) << rig.lastOutcome().status.message << " at t=" << rig.sim().time();
+  rig.sim().run(0.5);
+  const double walked = (rig.sim().linkPose("base_link").translation() - start).head<2>().norm();
+  ASSERT_GT(walked, 1.7);
+  const double base_error = (rig.sim().linkPose("base_link").translation() - rig.host().estimate().base.translation()).norm();
+  const double sole_error = std::max(rig.soleEstimateError(sc::Leg::kLeft), rig.soleEstimateError(sc::Leg::kRight));
+  EXPECT_LT(sole_error, 0.01 * walked) << "sole drift over " << walked << " m";
+  EXPECT_LT(base_error, 0.01 * walked) << "waist drift over " << walked << " m";
+  std::cout << "estimate drift over " << walked << " m: soles " << sole_error * 1000 << " mm ("
+            << sole_error / walked * 1000 << " mm/m), base " << base_error * 1000 << " mm\n";
 }
 
 }  // namespace

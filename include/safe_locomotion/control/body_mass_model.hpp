@@ -19,6 +19,9 @@ class BodyMassModel {
   BodyMassModel() = default;
   /// Reads the tree; the legs' joint_names say which URDF joints take the LegJoints angles. Throws
   /// LegGeometryError when the file cannot be parsed or `waist_link` is missing.
+  static BodyMassModel fromModel(const robot::RobotModel& model, const std::array<LegGeometry, 2>& legs,
+                                 const std::string& waist_link = "waist");
+  /// Same, parsing the URDF file first.
   static BodyMassModel fromUrdf(const std::string& urdf_path, const std::array<LegGeometry, 2>& legs,
                                 const std::string& waist_link = "waist");
 

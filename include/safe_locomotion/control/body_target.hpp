@@ -2,6 +2,9 @@
 // references with leg IK. ROS-free.
 #pragma once
 
+#include "safe_locomotion/common/angles.hpp"
+#include "safe_locomotion/common/leg.hpp"
+
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 
@@ -10,13 +13,13 @@
 
 namespace safe_locomotion::control {
 
-/// A leg; numbered as Footstep.msg's LEFT / RIGHT.
-enum class Leg : std::uint8_t { kLeft = 0, kRight = 1 };
-
-/// The other leg.
-constexpr Leg otherLeg(Leg leg) { return leg == Leg::kLeft ? Leg::kRight : Leg::kLeft; }
-/// Index of a leg into per-leg arrays (0 left, 1 right).
-constexpr std::size_t index(Leg leg) { return static_cast<std::size_t>(leg); }
+using safe_locomotion::index;
+using safe_locomotion::Leg;
+using safe_locomotion::otherLeg;
+using safe_locomotion::isValidPose;
+using safe_locomotion::meanYaw;
+using safe_locomotion::wrapAngle;
+using safe_locomotion::yawOf;
 
 /// Commanded body state at one controller tick, all in one fixed (world / odom) frame.
 struct BodyTarget {
@@ -37,14 +40,5 @@ struct BodyTarget {
     return Eigen::Quaterniond(Eigen::AngleAxisd(waist_yaw, Eigen::Vector3d::UnitZ()));
   }
 };
-
-/// Yaw of a pose's x axis projected on the horizontal plane [rad].
-double yawOf(const Eigen::Isometry3d& pose);
-/// Circular mean of two angles [rad].
-double meanYaw(double a, double b);
-/// Angle wrapped into (-pi, pi] [rad].
-double wrapAngle(double angle);
-/// True when the pose is finite and its rotation orthonormal within 1e-6.
-bool isValidPose(const Eigen::Isometry3d& pose);
 
 }  // namespace safe_locomotion::control

@@ -3,6 +3,7 @@
 #pragma once
 
 #include "safe_locomotion/control/body_target.hpp"
+#include "safe_locomotion/robot/robot_model.hpp"
 
 #include <Eigen/Core>
 
@@ -60,6 +61,8 @@ struct LegUrdfNames {
 /// chain is missing, has other than six revolute joints, non-zero joint rotations, or axes other than
 /// z, x, y, y, y, x.
 LegGeometry legGeometryFromUrdf(const std::string& urdf_path, Leg side, const LegUrdfNames& names = {});
+/// Same, from the parsed robot model (the robot description's): no second URDF parse.
+LegGeometry legGeometryFromModel(const robot::RobotModel& model, Leg side, const LegUrdfNames& names = {});
 /// Same, from URDF text.
 LegGeometry legGeometryFromUrdfString(const std::string& urdf_xml, Leg side, const LegUrdfNames& names = {});
 

@@ -1,10 +1,14 @@
 // ROS driver of the ODE-simulated CHIDORI: runs sim::Simulator in simulated time and publishes
-// /clock, /tf, joint_states, lfsensor/rfsensor, imu and both RGBD cameras (rgb, depth, labels,
-// camera_info); takes joint position references; reset and pause/step services. Controllers
-// hosted in the driver (walking, stance) attach with addStepCallback() and the simulator's hook.
+// /clock, joint_states (robot_state_publisher turns them into the links' tf), lfsensor/rfsensor, imu
+// and both RGBD cameras (rgb, depth, labels, camera_info); takes joint position references; reset
+// and pause/step services. With ~walking_config it hosts the robot-side controller host
+// (ControllerHostRos) on the simulated robot interface, ticking in-process once per physics step;
+// map -> odom is then the simulator's perfect localisation (truth times the estimate's inverse).
 #pragma once
 
-#include "safe_locomotion/ros/walking_action_server.hpp"
+#include "safe_locomotion/robot/robot_description.hpp"
+#include "safe_locomotion/ros/controller_host_ros.hpp"
+#include "safe_locomotion/sim/simulated_robot.hpp"
 #include "safe_locomotion/sim/simulator.hpp"
 
 #include <diagnostic_updater/diagnostic_updater.h>
@@ -33,12 +37,6 @@ class ChidoriSimRos {
   /// Steps and publishes until ROS shuts down, paced by ~real_time_factor.
   void run();
 
-  /// The simulator, for controllers hosted in this node (use from the node's thread only).
-  sim::Simulator& simulator() { return *sim_; }
-  /// Called in the node's thread after every physics step, e.g. to publish a controller's feedback.
-  void addStepCallback(std::function<void(const sim::Simulator&)> callback) {
-    step_callbacks_.push_back(std::move(callback));
-  }
 
  private:
   bool loadParams();
@@ -69,6 +67,7 @@ class ChidoriSimRos {
   bool paused_{false};
   std::string map_frame_{"map"}, odom_frame_{"odom"};
 
+  robot::RobotDescription description_;
   std::unique_ptr<sim::Simulator> sim_;
   std::uint64_t state_every_{10}, sensor_every_{1}, clock_every_{1};  ///< in physics steps
   std::vector<std::uint64_t> published_frames_;
@@ -84,8 +83,8 @@ class ChidoriSimRos {
   ros::ServiceServer reset_srv_, step_srv_;
   tf2_ros::TransformBroadcaster tf_broadcaster_;
   tf2_ros::StaticTransformBroadcaster static_broadcaster_;
-  std::vector<std::function<void(const sim::Simulator&)>> step_callbacks_;
-  std::unique_ptr<WalkingActionServer> walking_;  ///< hosted walking controller (~walking_controller, ~walking_config)
+  std::unique_ptr<sim::SimulatedRobot> robot_;     ///< the robot interface the hosted controller sees
+  std::unique_ptr<ControllerHostRos> host_;        ///< hosted controller (~walking_controller, ~walking_config)
 
   diagnostic_updater::Updater diagnostics_;
   ros::WallTime rate_wall_;   ///< start of the current real-time-factor window

@@ -3,6 +3,7 @@
 // fall detection and ray-cast RGBD cameras. ROS-free; deterministic for a given scenario and seed.
 #pragma once
 
+#include "safe_locomotion/robot/robot_interface.hpp"
 #include "safe_locomotion/scenario/scenario.hpp"
 #include "safe_locomotion/sim/camera.hpp"
 #include "safe_locomotion/sim/robot_model.hpp"
@@ -20,18 +21,8 @@
 
 namespace safe_locomotion::sim {
 
-/// A 6-axis wrench.
-struct Wrench {
-  Eigen::Vector3d force{Eigen::Vector3d::Zero()};   ///< [N]
-  Eigen::Vector3d torque{Eigen::Vector3d::Zero()};  ///< [N m]
-};
-
-/// Reading of the waist IMU, in the IMU frame.
-struct ImuReading {
-  Eigen::Quaterniond orientation{Eigen::Quaterniond::Identity()};  ///< world from IMU frame
-  Eigen::Vector3d angular_velocity{Eigen::Vector3d::Zero()};       ///< [rad/s]
-  Eigen::Vector3d linear_acceleration{0.0, 0.0, 9.80665};          ///< specific force [m/s^2]
-};
+using robot::ImuReading;
+using robot::Wrench;
 
 /// What the robot's own sensors report after a step (the controller's input).
 struct RobotState {

@@ -1,6 +1,6 @@
 // URDF -> RobotModel with urdfdom. Links are stored parent-before-child so that forward kinematics
 // is one pass.
-#include "safe_locomotion/sim/robot_model.hpp"
+#include "safe_locomotion/robot/robot_model.hpp"
 
 #include "safe_locomotion/common/text_file.hpp"
 
@@ -11,7 +11,7 @@
 #include <limits>
 #include <optional>
 
-namespace safe_locomotion::sim {
+namespace safe_locomotion::robot {
 namespace {
 
 Eigen::Isometry3d toIsometry(const urdf::Pose& pose) {
@@ -216,4 +216,4 @@ double RobotModel::height() const {
   return z_max > z_min ? z_max - z_min : 0.0;
 }
 
-}  // namespace safe_locomotion::sim
+}  // namespace safe_locomotion::robot

@@ -1,0 +1,130 @@
+// The robot-side controller host: once per control period it reads the robot (robot::RobotInterface),
+// estimates its state from what it measured (StateEstimator), ticks the walking / stance controller
+// and writes the joint references. It also owns the walking goal state machine (pending until the
+// robot is at rest, walking, preempted, finished, fallen, reset), so that machine is tested without a
+// ROS master; the ROS wrapper only turns its goals and outcomes into actionlib calls. ROS-free.
+#pragma once
+
+#include "safe_locomotion/common/status.hpp"
+#include "safe_locomotion/control/state_estimator.hpp"
+#include "safe_locomotion/control/walking_controller.hpp"
+#include "safe_locomotion/robot/robot_description.hpp"
+#include "safe_locomotion/robot/robot_interface.hpp"
+
+#include <cstdint>
+#include <deque>
+#include <functional>
+#include <memory>
+#include <optional>
+#include <vector>
+
+namespace safe_locomotion::control {
+
+struct HostParameters {
+  double startup_time{0.2};        ///< the controller starts once the robot stood this long [s]
+  double rest_timeout{10.0};       ///< a goal waits this long for the robot to come to rest [s]
+  double fall_tilt{0.7854};        ///< fallen when the waist (IMU) tilts more [rad]
+  double fall_waist_height{0.45};  ///< fallen when the waist is lower above the anchor sole [m]
+  double gravity{9.80665};         ///< [m/s^2]
+  EstimatorParameters estimator;
+};
+
+/// Empty when valid, else why not.
+std::string validate(const HostParameters& parameters);
+
+/// How a walking goal ended.
+struct WalkOutcome {
+  std::uint64_t goal{0};        ///< the id walk() gave it
+  Outcome status;                ///< kOk, kPreempted, kFallDetected, kUnreachableStep, kRobotNotReady
+  std::size_t steps_completed{0};
+  std::array<Eigen::Isometry3d, 2> soles{Eigen::Isometry3d::Identity(), Eigen::Isometry3d::Identity()};  ///< estimated, odom
+};
+
+/// The body model, estimator model and joint indices the host builds from a robot description.
+struct HostRobotModel {
+  BodyModel body;
+  BodyMassModel mass;
+  EstimatorModel estimator;
+  std::array<std::array<int, kLegJoints>, 2> dof{};  ///< leg joints' indices in RobotMeasurement::q
+  Eigen::Vector2d sole_size{0.22, 0.13};             ///< [m]
+  Eigen::Isometry3d imu_in_waist{Eigen::Isometry3d::Identity()};
+  double mass_kg{0.0};
+  double leg_stiffness{0.0};  ///< rubber and leg compliance in series [N/m]
+};
+
+/// Reads what the host needs out of the description; throws LegGeometryError / std::out_of_range.
+HostRobotModel makeHostRobotModel(const robot::RobotDescription& description, const Eigen::Vector3d& cog_in_waist);
+
+class ControllerHost {
+ public:
+  /// `config`'s control period is the robot's; its compliance compensation is set from the
+  /// description. Throws std::invalid_argument on an invalid configuration or description.
+  ControllerHost(const robot::RobotDescription& description, WalkingControllerConfig config,
+                 robot::RobotInterface& robot, HostParameters parameters = {});
+
+  /// Where the soles are, asked when the controller starts (a localisation prior, e.g. the simulator's
+  /// perfect localisation); none, or an empty function: the odometry frame starts on the ground
+  /// between the feet. Kept across resets.
+  using SolePrior = std::function<std::array<Eigen::Isometry3d, 2>()>;
+  void setInitialSoles(SolePrior prior) { initial_soles_ = std::move(prior); }
+
+  /// One control period: read, estimate, control, write, goal bookkeeping.
+  void tick();
+
+  /// Queues a walk of `steps` (sole poses in the odometry frame); it starts once the robot is at rest
+  /// in double support. A goal still pending ends PREEMPTED at once; a walk in progress is preempted
+  /// and this one starts when it stands. Returns the goal id, or an error (kInvalidArgument for a
+  /// non-finite pose, kRobotNotReady before the controller runs) and nothing changes.
+  std::uint64_t walk(const std::vector<Footstep>& steps, const std::optional<GaitParameters>& gait, Outcome* status);
+  /// Cancels the current goal: a pending one ends PREEMPTED now, a walking one in double support.
+  void cancel();
+  /// Stance-mode target (ascertainment); refused while a walking goal is active.
+  Outcome stance(const StanceTarget& target);
+  /// Leaves the stance mode for standing once both feet are down and converged.
+  Outcome endStance();
+  /// The next finished goal, oldest first.
+  std::optional<WalkOutcome> takeOutcome();
+
+  /// Id of the goal pending or walking; 0 for none.
+  std::uint64_t activeGoal() const { return active_goal_; }
+  /// True once the walk of the active goal has started.
+  bool walking() const { return walking_goal_ != 0; }
+  bool fallen() const { return fallen_; }
+  const StateEstimate& estimate() const { return estimator_->estimate(); }
+  const WalkingController& controller() const { return *controller_; }
+  const HostRobotModel& model() const { return model_; }
+  const HostParameters& parameters() const { return parameters_; }
+  /// The controller's view of the robot at the last tick (estimated poses, measured wrenches).
+  const MeasuredState& measured() const { return measured_; }
+
+ private:
+  void rebuild();
+  bool startController(const robot::RobotMeasurement& m);
+  MeasuredState measure(const robot::RobotMeasurement& m);
+  void detectFall();
+  void advanceGoals();
+  void finish(std::uint64_t goal, StatusCode code, const std::string& message);
+
+  HostRobotModel model_;
+  WalkingControllerConfig config_;
+  robot::RobotInterface& robot_;
+  HostParameters parameters_;
+  std::unique_ptr<WalkingController> controller_;
+  std::unique_ptr<StateEstimator> estimator_;
+  SolePrior initial_soles_;
+  MeasuredState measured_;
+  Eigen::VectorXd q_ref_;
+  double last_time_{-1.0};
+  double last_sample_{-1.0};  ///< time of the estimator's last sample [s]
+  double start_time_{0.0};
+  bool fallen_{false};
+  std::uint64_t next_goal_{1};
+  std::uint64_t active_goal_{0};   ///< pending or walking
+  std::uint64_t walking_goal_{0};  ///< the goal the controller walks (may be preempted by active_goal_)
+  std::vector<Footstep> pending_steps_;
+  std::optional<GaitParameters> pending_gait_;
+  double pending_since_{0.0};
+  std::deque<WalkOutcome> outcomes_;
+};
+
+}  // namespace safe_locomotion::control

@@ -1,0 +1,95 @@
+// Where the robot is, from what a real robot measures: the stance sole is the anchor (it does not
+// move while it carries load), leg kinematics from the joint encoders (with the legs' lumped
+// compliance, which the encoders do not see, modelled from the measured force) and the waist IMU
+// for the tilt. The anchor is the ground under the sole (the rubber's compression is modelled from
+// the force, so a sole that takes more load sinks). Gives the sole poses and the waist / base poses
+// in the odometry frame. ROS-free.
+#pragma once
+
+#include "safe_locomotion/control/body_target.hpp"
+#include "safe_locomotion/control/leg_geometry.hpp"
+
+#include <Eigen/Geometry>
+
+#include <array>
+#include <optional>
+#include <string>
+
+namespace safe_locomotion::control {
+
+/// Fixed facts the estimator needs (from the robot description).
+struct EstimatorModel {
+  std::array<LegGeometry, 2> legs{defaultLegGeometry(Leg::kLeft), defaultLegGeometry(Leg::kRight)};
+  std::array<Eigen::Isometry3d, 2> sensor_in_sole{Eigen::Isometry3d::Identity(), Eigen::Isometry3d::Identity()};
+  Eigen::Isometry3d imu_in_waist{Eigen::Isometry3d::Identity()};   ///< IMU frame in the waist frame
+  Eigen::Isometry3d base_in_waist{Eigen::Isometry3d::Identity()};  ///< base_link in the waist frame
+  double leg_stiffness{0.0};     ///< lumped leg compliance below the F/T sensor, along its z [N/m]; 0: rigid
+  double leg_damping{0.0};       ///< its damping [N s/m]: the deflection lags the force by damping / stiffness
+  double rubber_stiffness{0.0};  ///< whole-sole rubber between sole and ground [N/m]; 0: rigid
+  double rubber_damping{0.0};    ///< its damping [N s/m]
+};
+
+struct EstimatorParameters {
+  double contact_on{50.0};   ///< a foot becomes loaded above this normal force [N] (hrpsys Stabilizer)
+  double contact_off{25.0};  ///< and unloaded below this one [N], < contact_on
+  bool use_imu_tilt{true};   ///< waist roll and pitch from the IMU (else from the anchor sole)
+};
+
+/// Empty when valid, else why not.
+std::string validate(const EstimatorParameters& parameters);
+
+/// The estimate of one tick, in the odometry frame.
+struct StateEstimate {
+  bool valid{false};
+  std::array<Eigen::Isometry3d, 2> sole{Eigen::Isometry3d::Identity(), Eigen::Isometry3d::Identity()};
+  std::array<Eigen::Isometry3d, 2> sensor{Eigen::Isometry3d::Identity(), Eigen::Isometry3d::Identity()};
+  Eigen::Isometry3d waist{Eigen::Isometry3d::Identity()};
+  Eigen::Isometry3d base{Eigen::Isometry3d::Identity()};
+  std::array<bool, 2> loaded{false, false};  ///< normal force above the contact hysteresis
+  Leg anchor{Leg::kLeft};                    ///< the sole the estimate hangs on
+};
+
+class StateEstimator {
+ public:
+  StateEstimator(EstimatorModel model, EstimatorParameters parameters);
+
+  /// Starts from known sole poses (a localisation prior; the left sole anchors). "" or an error.
+  std::string reset(const std::array<Eigen::Isometry3d, 2>& soles);
+  /// Starts with the odometry frame on the ground between the feet (x along their mean heading),
+  /// from the joints and forces of one sample. "" or an error.
+  std::string resetAtOrigin(const std::array<LegJoints, 2>& joints, const std::array<double, 2>& normal_force);
+
+  /// One sample `dt` after the last [s]: leg joints [rad], the normal force of each F/T sensor along
+  /// its z [N], the waist IMU orientation (world from IMU; none: tilt from the anchor sole). Returns
+  /// the new estimate.
+  const StateEstimate& update(double dt, const std::array<LegJoints, 2>& joints, const std::array<double, 2>& normal_force,
+                              const std::optional<Eigen::Quaterniond>& imu_orientation);
+
+  const StateEstimate& estimate() const { return estimate_; }
+  bool initialized() const { return initialized_; }
+
+  /// Sole frame in the waist frame from the encoders with the leg's compliance deflection `deflection`
+  /// [m] folded in (the foot moves up the sensor's z by it).
+  Eigen::Isometry3d soleInWaist(Leg leg, const LegJoints& q, double deflection) const;
+  /// Current deflection of the leg compliance and compression of the rubber, by leg [m].
+  const std::array<double, 2>& legDeflection() const { return leg_deflection_; }
+  const std::array<double, 2>& rubberCompression() const { return rubber_compression_; }
+
+ private:
+  void compute(const std::array<LegJoints, 2>& joints, const std::optional<Eigen::Quaterniond>& imu_orientation);
+  /// Settles the spring-damper states to the forces (after a reset) or advances them by dt.
+  void filterSprings(double dt, const std::array<double, 2>& normal_force);
+  /// The anchor's ground pose (below the sole by the rubber's compression) [m].
+  Eigen::Isometry3d groundUnder(const Eigen::Isometry3d& sole, double compression) const;
+
+  EstimatorModel model_;
+  EstimatorParameters parameters_;
+  bool initialized_{false};
+  Eigen::Isometry3d anchor_ground_{Eigen::Isometry3d::Identity()};  ///< rubber surface under the anchor sole
+  std::array<double, 2> leg_deflection_{0.0, 0.0};      ///< [m]
+  std::array<double, 2> rubber_compression_{0.0, 0.0};  ///< [m]
+  bool springs_settled_{false};
+  StateEstimate estimate_;
+};
+
+}  // namespace safe_locomotion::control

@@ -1,0 +1,30 @@
+#include "safe_locomotion/common/angles.hpp"
+
+#include <cmath>
+
+namespace safe_locomotion {
+
+double wrapAngle(double angle) {
+  double wrapped = std::remainder(angle, 2.0 * M_PI);
+  if (wrapped <= -M_PI) wrapped += 2.0 * M_PI;
+  return wrapped;
+}
+
+double yawOf(const Eigen::Matrix3d& rotation) { return std::atan2(rotation(1, 0), rotation(0, 0)); }
+
+double yawOf(const Eigen::Isometry3d& pose) { return yawOf(Eigen::Matrix3d(pose.linear())); }
+
+double meanYaw(double a, double b) { return std::atan2(std::sin(a) + std::sin(b), std::cos(a) + std::cos(b)); }
+
+bool isValidPose(const Eigen::Isometry3d& pose) {
+  if (!pose.matrix().allFinite()) return false;
+  const Eigen::Matrix3d R = pose.linear();
+  return (R.transpose() * R - Eigen::Matrix3d::Identity()).cwiseAbs().maxCoeff() < 1e-6 && R.determinant() > 0.0;
+}
+
+Eigen::Matrix3d withYaw(const Eigen::Matrix3d& rotation, double yaw) {
+  // rotation = Rz(own yaw) * tilt; swap the first factor.
+  return Eigen::AngleAxisd(yaw - yawOf(rotation), Eigen::Vector3d::UnitZ()).toRotationMatrix() * rotation;
+}
+
+}  // namespace safe_locomotion

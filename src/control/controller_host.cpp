@@ -1,0 +1,242 @@
+#include "safe_locomotion/control/controller_host.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+namespace safe_locomotion::control {
+
+std::string validate(const HostParameters& p) {
+  if (!(p.startup_time >= 0.0 && std::isfinite(p.startup_time))) return "host: startup_time must be >= 0 [s]";
+  if (!(p.rest_timeout > 0.0 && std::isfinite(p.rest_timeout))) return "host: rest_timeout must be > 0 [s]";
+  if (!(p.fall_tilt > 0.0 && p.fall_tilt < M_PI)) return "host: fall_tilt must be in (0, pi) [rad]";
+  if (!(p.fall_waist_height >= 0.0 && std::isfinite(p.fall_waist_height))) return "host: fall_waist_height must be >= 0 [m]";
+  if (!(p.gravity > 0.0 && std::isfinite(p.gravity))) return "host: gravity must be > 0 [m/s^2]";
+  return validate(p.estimator);
+}
+
+HostRobotModel makeHostRobotModel(const robot::RobotDescription& d, const Eigen::Vector3d& cog_in_waist) {
+  HostRobotModel m;
+  const std::string& waist = d.hardware.waist_link;
+  for (Leg leg : {Leg::kLeft, Leg::kRight}) {
+    const robot::ForceSensorConfig& sensor = d.forceSensor(leg);
+    LegUrdfNames names;
+    names.waist_link = waist;
+    names.sole_link = sensor.sole_frame;
+    m.body.legs[index(leg)] = legGeometryFromModel(d.model, leg, names);
+    m.estimator.sensor_in_sole[index(leg)] = d.fixedTransform(sensor.sole_frame, sensor.frame);
+    for (int j = 0; j < kLegJoints; ++j) {
+      const std::string& name = m.body.legs[index(leg)].joint_names[static_cast<std::size_t>(j)];
+      m.dof[index(leg)][static_cast<std::size_t>(j)] = d.model.dofIndex(name);
+      if (m.dof[index(leg)][static_cast<std::size_t>(j)] < 0)
+        throw std::out_of_range("leg joint '" + name + "' is not a movable joint of the robot model");
+    }
+  }
+  m.body.cog_in_waist = cog_in_waist;
+  m.mass = BodyMassModel::fromModel(d.model, m.body.legs, waist);
+  m.estimator.legs = m.body.legs;
+  m.imu_in_waist = d.fixedTransform(waist, d.hardware.imu_frame);
+  m.estimator.imu_in_waist = m.imu_in_waist;
+  m.estimator.base_in_waist = d.fixedTransform(waist, d.hardware.root_link);
+  if (d.hardware.leg_compliance.enabled) {
+    m.estimator.leg_stiffness = d.hardware.leg_compliance.stiffness;
+    m.estimator.leg_damping = d.hardware.leg_compliance.damping;
+  }
+  m.estimator.rubber_stiffness = d.hardware.sole.rubber_stiffness;
+  m.estimator.rubber_damping = d.hardware.sole.rubber_damping;
+  m.sole_size = d.hardware.sole.size();
+  m.mass_kg = d.mass();
+  m.leg_stiffness = d.legStiffness();
+  return m;
+}
+
+ControllerHost::ControllerHost(const robot::RobotDescription& description, WalkingControllerConfig config,
+                               robot::RobotInterface& robot, HostParameters parameters)
+    : model_(makeHostRobotModel(description, config.cog_in_waist)),
+      config_(std::move(config)),
+      robot_(robot),
+      parameters_(parameters) {
+  if (const std::string error = validate(parameters_); !error.empty()) throw std::invalid_argument(error);
+  // The compliance the controller compensates is the robot's own, from its description.
+  config_.compliance.robot_weight = model_.mass_kg * parameters_.gravity;
+  config_.compliance.leg_compliance = 1.0 / model_.leg_stiffness;
+  config_.balance.contact_force_threshold = parameters_.estimator.contact_on;
+  rebuild();
+}
+
+void ControllerHost::rebuild() {
+  controller_ = std::make_unique<WalkingController>(config_, model_.body);
+  controller_->setMassModel(model_.mass);
+  estimator_ = std::make_unique<StateEstimator>(model_.estimator, parameters_.estimator);
+  last_sample_ = -1.0;
+  fallen_ = false;
+}
+
+MeasuredState ControllerHost::measure(const robot::RobotMeasurement& m) {
+  std::array<LegJoints, 2> q;
+  std::array<double, 2> normal{};
+  for (std::size_t leg = 0; leg < 2; ++leg) {
+    for (std::size_t j = 0; j < static_cast<std::size_t>(kLegJoints); ++j) q[leg][j] = m.q[model_.dof[leg][j]];
+    normal[leg] = m.wrenches[leg].force.z();
+  }
+  const double dt = last_sample_ >= 0.0 ? m.time - last_sample_ : 0.0;
+  last_sample_ = m.time;
+  const StateEstimate& e = estimator_->update(dt, q, normal, m.imu.orientation);
+  MeasuredState s;
+  s.time = e.valid ? m.time : std::nan("");  // the controller holds its references on an invalid sample
+  s.joints = q;
+  const Eigen::Matrix3d imu_in_waist = model_.imu_in_waist.linear();
+  s.waist_orientation = Eigen::Quaterniond(m.imu.orientation.normalized().toRotationMatrix() * imu_in_waist.transpose());
+  s.waist_angular_velocity = imu_in_waist * m.imu.angular_velocity;
+  for (std::size_t leg = 0; leg < 2; ++leg) {
+    s.feet[leg].force = m.wrenches[leg].force;
+    s.feet[leg].torque = m.wrenches[leg].torque;
+    s.feet[leg].sensor_pose = e.sensor[leg];
+    s.feet[leg].sole_pose = e.sole[leg];
+    s.feet[leg].sole_size = model_.sole_size;
+  }
+  return s;
+}
+
+bool ControllerHost::startController(const robot::RobotMeasurement& m) {
+  if (m.time < start_time_ + parameters_.startup_time) return false;
+  std::array<LegJoints, 2> q;
+  std::array<double, 2> normal{};
+  for (std::size_t leg = 0; leg < 2; ++leg) {
+    for (std::size_t j = 0; j < static_cast<std::size_t>(kLegJoints); ++j) q[leg][j] = m.q[model_.dof[leg][j]];
+    normal[leg] = m.wrenches[leg].force.z();
+  }
+  const std::string error = initial_soles_ ? estimator_->reset(initial_soles_()) : estimator_->resetAtOrigin(q, normal);
+  if (!error.empty()) return false;
+  measured_ = measure(m);
+  return controller_->initialize(measured_).empty();
+}
+
+void ControllerHost::tick() {
+  const robot::RobotMeasurement& m = robot_.read();
+  if (m.wrenches.size() < 2 || m.q.size() == 0 || !std::isfinite(m.time)) return;  // not a complete sample
+  if (m.time < last_time_) {  // the robot (simulation) was reset: start over from its new pose
+    if (active_goal_ != 0) finish(active_goal_, StatusCode::kRobotNotReady, "the robot was reset");
+    if (walking_goal_ != 0 && walking_goal_ != active_goal_)
+      finish(walking_goal_, StatusCode::kRobotNotReady, "the robot was reset");
+    active_goal_ = walking_goal_ = 0;
+    rebuild();
+    start_time_ = m.time;
+    q_ref_.resize(0);
+  }
+  last_time_ = m.time;
+  if (q_ref_.size() != m.q.size()) q_ref_ = m.q;  // non-leg joints hold where they are
+  if (controller_->mode() == ControllerMode::kUninitialized && !startController(m)) return;
+  measured_ = measure(m);
+  detectFall();
+  const ControllerOutput& out = controller_->update(measured_);
+  for (std::size_t leg = 0; leg < 2; ++leg)
+    for (std::size_t j = 0; j < static_cast<std::size_t>(kLegJoints); ++j) q_ref_[model_.dof[leg][j]] = out.joints[leg][j];
+  robot_.write(q_ref_);
+  advanceGoals();
+}
+
+void ControllerHost::detectFall() {
+  if (fallen_ || !estimate().valid || !measured_.waist_orientation) return;
+  const Eigen::Vector3d up = *measured_.waist_orientation * Eigen::Vector3d::UnitZ();
+  const double tilt = std::acos(std::clamp(up.z(), -1.0, 1.0));
+  const StateEstimate& e = estimate();
+  const double height = e.waist.translation().z() - e.sole[index(e.anchor)].translation().z();
+  if (tilt <= parameters_.fall_tilt && height >= parameters_.fall_waist_height) return;
+  fallen_ = true;
+  if (walking_goal_ != 0 && walking_goal_ != active_goal_) finish(walking_goal_, StatusCode::kFallDetected, "the robot fell");
+  if (active_goal_ != 0) finish(active_goal_, StatusCode::kFallDetected, "the robot fell");
+  active_goal_ = walking_goal_ = 0;
+}
+
+std::uint64_t ControllerHost::walk(const std::vector<Footstep>& steps, const std::optional<GaitParameters>& gait,
+                                   Outcome* status) {
+  const auto refuse = [status](StatusCode code, std::string message) {
+    if (status) *status = {code, std::move(message)};
+    return std::uint64_t{0};
+  };
+  for (std::size_t i = 0; i < steps.size(); ++i) {
+    if (!isValidPose(steps[i].sole))
+      return refuse(StatusCode::kInvalidArgument, "footstep " + std::to_string(i) + ": not a finite, orthonormal pose");
+    if (steps[i].leg != Leg::kLeft && steps[i].leg != Leg::kRight)
+      return refuse(StatusCode::kInvalidArgument, "footstep " + std::to_string(i) + ": leg must be left or right");
+  }
+  if (controller_->mode() == ControllerMode::kUninitialized) return refuse(StatusCode::kRobotNotReady, "the controller is not running yet");
+  if (fallen_) return refuse(StatusCode::kRobotNotReady, "the robot has fallen");
+  if (active_goal_ != 0 && active_goal_ != walking_goal_) finish(active_goal_, StatusCode::kPreempted, "replaced by a new goal");
+  if (walking_goal_ != 0) controller_->preempt();  // it ends PREEMPTED in double support, then this one walks
+  active_goal_ = next_goal_++;
+  pending_steps_ = steps;
+  pending_gait_ = gait;
+  pending_since_ = last_time_;
+  if (status) *status = Outcome::ok("queued");
+  return active_goal_;
+}
+
+void ControllerHost::cancel() {
+  if (active_goal_ == 0) return;
+  if (active_goal_ != walking_goal_) {
+    finish(active_goal_, StatusCode::kPreempted, "cancelled before the walk started");
+    active_goal_ = 0;
+  } else {
+    controller_->preempt();
+  }
+}
+
+Outcome ControllerHost::stance(const StanceTarget& target) {
+  if (active_goal_ != 0 || walking_goal_ != 0) return {StatusCode::kBusy, "a walking goal is active"};
+  if (controller_->mode() == ControllerMode::kUninitialized) return {StatusCode::kRobotNotReady, "the controller is not running yet"};
+  const std::string error = controller_->stance(target);
+  if (!error.empty()) return {StatusCode::kInvalidArgument, error};
+  return Outcome::ok();
+}
+
+Outcome ControllerHost::endStance() {
+  const std::string error = controller_->endStance();
+  if (!error.empty()) return {StatusCode::kRobotNotReady, error};
+  return Outcome::ok();
+}
+
+std::optional<WalkOutcome> ControllerHost::takeOutcome() {
+  if (outcomes_.empty()) return std::nullopt;
+  WalkOutcome o = outcomes_.front();
+  outcomes_.pop_front();
+  return o;
+}
+
+void ControllerHost::finish(std::uint64_t goal, StatusCode code, const std::string& message) {
+  WalkOutcome o;
+  o.goal = goal;
+  o.status = {code, message};
+  o.steps_completed = goal == walking_goal_ ? controller_->stepResults().size() : 0;
+  o.soles = estimate().sole;
+  outcomes_.push_back(o);
+}
+
+void ControllerHost::advanceGoals() {
+  if (walking_goal_ != 0 && controller_->mode() != ControllerMode::kWalking) {
+    const std::size_t n = controller_->stepResults().size();
+    if (controller_->preempted()) {
+      finish(walking_goal_, StatusCode::kPreempted, "stopped in double support after " + std::to_string(n) + " steps");
+    } else {
+      finish(walking_goal_, StatusCode::kOk, "walked " + std::to_string(n) + " steps");
+    }
+    if (active_goal_ == walking_goal_) active_goal_ = 0;
+    walking_goal_ = 0;
+  }
+  if (active_goal_ == 0 || walking_goal_ != 0) return;
+  if (controller_->atRest()) {
+    const std::string error = controller_->walk(pending_steps_, pending_gait_);
+    if (!error.empty()) {
+      finish(active_goal_, StatusCode::kUnreachableStep, error);
+      active_goal_ = 0;
+      return;
+    }
+    walking_goal_ = active_goal_;
+  } else if (last_time_ - pending_since_ > parameters_.rest_timeout) {
+    finish(active_goal_, StatusCode::kRobotNotReady, "the robot did not come to rest in double support");
+    active_goal_ = 0;
+  }
+}
+
+}  // namespace safe_locomotion::control

@@ -1,0 +1,147 @@
+#include "safe_locomotion/control/state_estimator.hpp"
+
+#include "safe_locomotion/control/leg_kinematics.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+namespace safe_locomotion::control {
+
+std::string validate(const EstimatorParameters& p) {
+  if (!(p.contact_off >= 0.0 && p.contact_on > p.contact_off && std::isfinite(p.contact_on)))
+    return "estimator: need 0 <= contact_off < contact_on [N]";
+  return "";
+}
+
+StateEstimator::StateEstimator(EstimatorModel model, EstimatorParameters parameters)
+    : model_(std::move(model)), parameters_(parameters) {
+  if (const std::string error = validate(parameters_); !error.empty()) throw std::invalid_argument(error);
+  if (!(model_.leg_stiffness >= 0.0 && model_.leg_damping >= 0.0 && model_.rubber_stiffness >= 0.0 &&
+        model_.rubber_damping >= 0.0))
+    throw std::invalid_argument("estimator: stiffness and damping must be >= 0");
+  for (const LegGeometry& leg : model_.legs)
+    if (const std::string error = validate(leg); !error.empty()) throw std::invalid_argument("estimator: " + error);
+}
+
+Eigen::Isometry3d StateEstimator::soleInWaist(Leg leg, const LegJoints& q, double deflection) const {
+  const Eigen::Isometry3d nominal = legForwardKinematics(model_.legs[index(leg)], q);
+  if (deflection == 0.0) return nominal;
+  const Eigen::Isometry3d& sensor_in_sole = model_.sensor_in_sole[index(leg)];
+  return nominal * sensor_in_sole * Eigen::Translation3d(0.0, 0.0, deflection) * sensor_in_sole.inverse();
+}
+
+namespace {
+
+/// One spring-damper k x + c x' = F, advanced by dt exactly for a constant F (c = 0: x = F / k) [m].
+double springStep(double x, double force, double stiffness, double damping, double dt) {
+  if (stiffness <= 0.0) return 0.0;
+  const double rest = std::max(0.0, force) / stiffness;  // a spring only pushes
+  if (damping <= 0.0 || dt < 0.0) return rest;
+  return rest + (x - rest) * std::exp(-dt * stiffness / damping);
+}
+
+}  // namespace
+
+void StateEstimator::filterSprings(double dt, const std::array<double, 2>& normal_force) {
+  // Drive train and rubber are spring-dampers: their deflection lags the measured force by c / k
+  // (39 ms and 13 ms on CHIDORI), which a static F / k would miss by millimetres while a foot unloads.
+  const double step = springs_settled_ ? dt : -1.0;
+  for (std::size_t j = 0; j < 2; ++j) {
+    leg_deflection_[j] = springStep(leg_deflection_[j], normal_force[j], model_.leg_stiffness, model_.leg_damping, step);
+    rubber_compression_[j] =
+        springStep(rubber_compression_[j], normal_force[j], model_.rubber_stiffness, model_.rubber_damping, step);
+  }
+  springs_settled_ = true;
+}
+
+Eigen::Isometry3d StateEstimator::groundUnder(const Eigen::Isometry3d& sole, double compression) const {
+  // The compressed rubber lets the sole frame (its bottom face) sink below the surface it stands on.
+  return sole * Eigen::Translation3d(0.0, 0.0, compression);
+}
+
+std::string StateEstimator::reset(const std::array<Eigen::Isometry3d, 2>& soles) {
+  if (!isValidPose(soles[0]) || !isValidPose(soles[1])) return "estimator: invalid start sole poses";
+  anchor_ground_ = soles[0];  // the rubber's compression is taken from the first sample
+  springs_settled_ = false;
+  estimate_ = StateEstimate{};
+  estimate_.anchor = Leg::kLeft;
+  estimate_.sole = soles;
+  initialized_ = true;
+  return "";
+}
+
+std::string StateEstimator::resetAtOrigin(const std::array<LegJoints, 2>& joints,
+                                          const std::array<double, 2>& normal_force) {
+  if (!joints[0].allFinite() || !joints[1].allFinite()) return "estimator: joints are not finite";
+  // Waist at the identity, then the frame moved to the ground between the soles.
+  const auto deflection = [this](double force) {
+    return model_.leg_stiffness > 0.0 ? std::max(0.0, force) / model_.leg_stiffness : 0.0;
+  };
+  std::array<Eigen::Isometry3d, 2> soles{soleInWaist(Leg::kLeft, joints[0], deflection(normal_force[0])),
+                                         soleInWaist(Leg::kRight, joints[1], deflection(normal_force[1]))};
+  const Eigen::Vector3d middle = 0.5 * (soles[0].translation() + soles[1].translation());
+  const double ground = std::min(soles[0].translation().z(), soles[1].translation().z());
+  Eigen::Isometry3d origin = Eigen::Isometry3d::Identity();
+  origin.translation() << middle.x(), middle.y(), ground;
+  origin.rotate(Eigen::AngleAxisd(meanYaw(yawOf(soles[0]), yawOf(soles[1])), Eigen::Vector3d::UnitZ()));
+  for (Eigen::Isometry3d& sole : soles) sole = origin.inverse() * sole;
+  return reset(soles);
+}
+
+const StateEstimate& StateEstimator::update(double dt, const std::array<LegJoints, 2>& joints,
+                                            const std::array<double, 2>& normal_force,
+                                            const std::optional<Eigen::Quaterniond>& imu_orientation) {
+  if (!initialized_ || !std::isfinite(dt) || !joints[0].allFinite() || !joints[1].allFinite() || !std::isfinite(normal_force[0]) ||
+      !std::isfinite(normal_force[1]) || (imu_orientation && !imu_orientation->coeffs().allFinite())) {
+    estimate_.valid = false;
+    return estimate_;
+  }
+  const bool first = !springs_settled_;
+  for (std::size_t j = 0; j < 2; ++j) {
+    const double threshold = estimate_.loaded[j] ? parameters_.contact_off : parameters_.contact_on;
+    estimate_.loaded[j] = normal_force[j] > threshold;
+  }
+  // The anchor moves to the other sole once it is the only loaded one: the ground under that sole,
+  // where the chain through the old anchor put it at the last tick.
+  const Leg other = otherLeg(estimate_.anchor);
+  if (!estimate_.loaded[index(estimate_.anchor)] && estimate_.loaded[index(other)]) {
+    anchor_ground_ = groundUnder(estimate_.sole[index(other)], rubber_compression_[index(other)]);
+    estimate_.anchor = other;
+  }
+  filterSprings(dt, normal_force);
+  if (first) anchor_ground_ = groundUnder(anchor_ground_, rubber_compression_[index(estimate_.anchor)]);
+  compute(joints, imu_orientation);
+  return estimate_;
+}
+
+void StateEstimator::compute(const std::array<LegJoints, 2>& joints,
+                             const std::optional<Eigen::Quaterniond>& imu_orientation) {
+  const std::array<Eigen::Isometry3d, 2> in_waist{soleInWaist(Leg::kLeft, joints[0], leg_deflection_[0]),
+                                                  soleInWaist(Leg::kRight, joints[1], leg_deflection_[1])};
+  const std::size_t a = index(estimate_.anchor);
+  const Eigen::Isometry3d anchor = anchor_ground_ * Eigen::Translation3d(0.0, 0.0, -rubber_compression_[a]);
+  // Waist orientation: heading through the anchor's kinematics (the IMU's yaw drifts on a real
+  // robot), tilt from the IMU (a loaded sole rolls on its rubber, which the encoders cannot see).
+  Eigen::Matrix3d waist_rotation = anchor.linear() * in_waist[a].linear().transpose();
+  if (imu_orientation && parameters_.use_imu_tilt) {
+    const Eigen::Matrix3d imu_waist = imu_orientation->normalized().toRotationMatrix() *
+                                      model_.imu_in_waist.linear().transpose();
+    waist_rotation = withYaw(imu_waist, yawOf(waist_rotation));
+  }
+  Eigen::Isometry3d waist = Eigen::Isometry3d::Identity();
+  waist.linear() = waist_rotation;
+  waist.translation() = anchor.translation() - waist_rotation * in_waist[a].translation();
+  estimate_.waist = waist;
+  estimate_.base = waist * model_.base_in_waist;
+  for (std::size_t j = 0; j < 2; ++j) {
+    estimate_.sole[j] = waist * in_waist[j];
+    // The anchor keeps its place on the ground; its tilt is the one the IMU and encoders see (a
+    // loaded sole rolls on its rubber).
+    if (j == a) estimate_.sole[j].translation() = anchor.translation();
+    estimate_.sensor[j] = waist * legForwardKinematics(model_.legs[j], joints[j]) * model_.sensor_in_sole[j];
+  }
+  estimate_.valid = true;
+}
+
+}  // namespace safe_locomotion::control

@@ -1,0 +1,222 @@
+#include "safe_locomotion/ros/controller_host_ros.hpp"
+
+#include <geometry_msgs/PointStamped.h>
+#include <geometry_msgs/PolygonStamped.h>
+#include <geometry_msgs/TransformStamped.h>
+#include <safe_locomotion/Footstep.h>
+#include <safe_locomotion/Status.h>
+#include <tf2_eigen/tf2_eigen.h>
+
+#include <cmath>
+
+namespace safe_locomotion {
+namespace {
+
+geometry_msgs::PoseStamped poseMsg(const Eigen::Isometry3d& pose, const std::string& frame, const ros::Time& stamp) {
+  geometry_msgs::PoseStamped p;
+  p.header.frame_id = frame;
+  p.header.stamp = stamp;
+  p.pose = tf2::toMsg(pose);
+  return p;
+}
+
+bool finitePose(const geometry_msgs::Pose& p) {
+  const double values[] = {p.position.x, p.position.y, p.position.z, p.orientation.x, p.orientation.y,
+                           p.orientation.z, p.orientation.w};
+  for (double v : values)
+    if (!std::isfinite(v)) return false;
+  const double norm = std::sqrt(p.orientation.x * p.orientation.x + p.orientation.y * p.orientation.y +
+                                p.orientation.z * p.orientation.z + p.orientation.w * p.orientation.w);
+  return std::abs(norm - 1.0) < 1e-3;  // a zero or unnormalised quaternion is not an orientation
+}
+
+}  // namespace
+
+ControllerHostRos::ControllerHostRos(ros::NodeHandle nh, ros::NodeHandle private_nh,
+                                     const robot::RobotDescription& description, robot::RobotInterface& robot,
+                                     double control_period)
+    : nh_(nh) {
+  std::string config_path;
+  private_nh.param<std::string>("walking_config", config_path, "");
+  private_nh.param<std::string>("map_frame", map_frame_, "map");
+  private_nh.param<std::string>("odom_frame", odom_frame_, "odom");
+  base_frame_ = description.hardware.root_link;
+  try {
+    control::WalkingControllerConfig config =
+        config_path.empty() ? control::WalkingControllerConfig{} : control::loadWalkingControllerConfig(config_path);
+    config.preview.dt = config.stance.dt = control_period;  // one controller tick per control period
+    host_ = std::make_unique<control::ControllerHost>(description, config, robot);
+  } catch (const std::exception& e) {
+    ROS_ERROR_NAMED("controller_host", "controller host not started: %s", e.what());
+    return;
+  }
+  tf_every_ = std::max<std::uint64_t>(1, std::llround(0.01 / control_period));
+  balance_every_ = std::max<std::uint64_t>(1, std::llround(0.02 / control_period));
+  zmp_pub_ = nh_.advertise<geometry_msgs::PointStamped>("zmp", 10);
+  polygon_pub_ = nh_.advertise<geometry_msgs::PolygonStamped>("support_polygon", 10);
+  stance_sub_ = nh_.subscribe("stance_command", 10, &ControllerHostRos::onStance, this);
+  server_ = std::make_unique<Server>(nh_, "execute_footsteps", false);
+  server_->registerGoalCallback([this] { onGoal(); });
+  server_->registerPreemptCallback([this] { onPreempt(); });
+  server_->start();
+  configured_ = true;
+}
+
+bool ControllerHostRos::toOdom(const std::string& frame, Eigen::Isometry3d& odom_from_frame) const {
+  if (frame.empty() || frame == odom_frame_) {
+    odom_from_frame.setIdentity();
+    return true;
+  }
+  try {
+    odom_from_frame = tf2::transformToEigen(tf_buffer_.lookupTransform(odom_frame_, frame, ros::Time(0)));
+    return true;
+  } catch (const tf2::TransformException&) {
+    return false;
+  }
+}
+
+void ControllerHostRos::answer(StatusCode code, const std::string& message, std::size_t steps,
+                               const std::array<Eigen::Isometry3d, 2>& soles) {
+  if (!server_->isActive()) return;
+  ExecuteFootstepsResult result;
+  result.status.code = static_cast<std::uint8_t>(code);
+  result.status.message = message;
+  result.steps_completed = static_cast<std::uint32_t>(steps);
+  const ros::Time stamp = ros::Time::now();
+  result.left_sole = poseMsg(soles[0], odom_frame_, stamp);
+  result.right_sole = poseMsg(soles[1], odom_frame_, stamp);
+  if (code == StatusCode::kOk) {
+    server_->setSucceeded(result, message);
+  } else if (code == StatusCode::kPreempted) {
+    server_->setPreempted(result, message);
+  } else {
+    server_->setAborted(result, message);
+  }
+  goal_ = 0;
+}
+
+void ControllerHostRos::onGoal() {
+  const auto goal = server_->acceptNewGoal();
+  goal_ = 0;
+  feedback_sent_ = 0;
+  const std::array<Eigen::Isometry3d, 2> soles = host_->estimate().sole;
+  const std::string& frame = goal->footsteps.header.frame_id;
+  Eigen::Isometry3d odom_from_frame;
+  if (!toOdom(frame, odom_from_frame)) {
+    answer(StatusCode::kUnknownFrame, "no transform from '" + frame + "' to '" + odom_frame_ + "'", 0, soles);
+    return;
+  }
+  std::vector<control::Footstep> steps;
+  for (std::size_t i = 0; i < goal->footsteps.footsteps.size(); ++i) {
+    const Footstep& f = goal->footsteps.footsteps[i];
+    if (f.leg != Footstep::LEFT && f.leg != Footstep::RIGHT) {
+      answer(StatusCode::kInvalidArgument, "footstep " + std::to_string(i) + ": leg must be LEFT (0) or RIGHT (1)", 0, soles);
+      return;
+    }
+    if (!finitePose(f.pose)) {
+      answer(StatusCode::kInvalidArgument, "footstep " + std::to_string(i) + ": pose is not finite or its quaternion not unit", 0, soles);
+      return;
+    }
+    Eigen::Isometry3d pose;
+    tf2::fromMsg(f.pose, pose);
+    steps.push_back({f.leg == Footstep::LEFT ? Leg::kLeft : Leg::kRight, odom_from_frame * pose});
+  }
+  control::GaitParameters gait = host_->controller().config().gait;
+  if (goal->step_time > 0.0) gait.step_time = goal->step_time;
+  if (goal->double_support_ratio > 0.0) gait.double_support_ratio = goal->double_support_ratio;
+  if (goal->swing_height > 0.0) gait.swing_height = goal->swing_height;
+  Outcome status;
+  goal_ = host_->walk(steps, gait, &status);
+  if (goal_ == 0) answer(status.code, status.message, 0, soles);
+}
+
+void ControllerHostRos::onPreempt() {
+  if (goal_ != 0) host_->cancel();  // the result comes from the host's outcome
+}
+
+void ControllerHostRos::afterTick() {
+  ++ticks_;
+  while (std::optional<control::WalkOutcome> o = host_->takeOutcome()) {
+    // Outcomes of goals replaced in the action server have been answered by it already.
+    if (o->goal == goal_) answer(o->status.code, o->status.message, o->steps_completed, o->soles);
+  }
+  if (goal_ != 0 && host_->walking() && host_->activeGoal() == goal_) {
+    const std::vector<control::StepResult>& results = host_->controller().stepResults();
+    while (feedback_sent_ < results.size()) {
+      ExecuteFootstepsFeedback feedback;
+      const control::StepResult& r = results[feedback_sent_++];
+      feedback.step_index = static_cast<std::uint32_t>(r.index);
+      feedback.step_count = static_cast<std::uint32_t>(host_->controller().stepCount());
+      feedback.position_error = r.position_error;
+      feedback.yaw_error = r.yaw_error;
+      server_->publishFeedback(feedback);
+    }
+  }
+  if (ticks_ % tf_every_ == 0) publishTransforms();
+  if (ticks_ % balance_every_ == 0) publishBalance();
+}
+
+void ControllerHostRos::onStance(const StanceCommand::ConstPtr& message) {
+  Eigen::Isometry3d odom_from_frame;
+  if (!toOdom(message->header.frame_id, odom_from_frame)) {
+    ROS_WARN_THROTTLE_NAMED(1.0, "controller_host", "stance command in unknown frame '%s'", message->header.frame_id.c_str());
+    return;
+  }
+  control::StanceTarget target;
+  target.cog = odom_from_frame * Eigen::Vector3d(message->cog.x, message->cog.y, message->cog.z);
+  if (message->cog.z == 0.0) target.cog.z() = host_->controller().output().target.cog.z();
+  if (message->swing_leg == Footstep::LEFT || message->swing_leg == Footstep::RIGHT) {
+    if (!finitePose(message->swing_sole)) {
+      ROS_WARN_THROTTLE_NAMED(1.0, "controller_host", "stance command with an invalid swing sole pose");
+      return;
+    }
+    target.swing_leg = message->swing_leg == Footstep::LEFT ? Leg::kLeft : Leg::kRight;
+    Eigen::Isometry3d sole;
+    tf2::fromMsg(message->swing_sole, sole);
+    target.swing_sole = odom_from_frame * sole;
+  } else if (message->swing_leg != StanceCommand::NONE) {
+    ROS_WARN_THROTTLE_NAMED(1.0, "controller_host", "stance command with swing_leg %d (LEFT, RIGHT or NONE)", message->swing_leg);
+    return;
+  }
+  target.max_linear_velocity = message->max_linear_velocity;
+  target.max_angular_velocity = message->max_angular_velocity;
+  const Outcome status = host_->stance(target);
+  if (!status.isOk()) ROS_WARN_THROTTLE_NAMED(1.0, "controller_host", "stance command refused: %s", status.message.c_str());
+}
+
+void ControllerHostRos::publishTransforms() {
+  if (!host_->estimate().valid) return;
+  geometry_msgs::TransformStamped t = tf2::eigenToTransform(host_->estimate().base);
+  t.header.stamp = ros::Time::now();
+  t.header.frame_id = odom_frame_;
+  t.child_frame_id = base_frame_;
+  tf_broadcaster_.sendTransform(t);
+}
+
+void ControllerHostRos::publishBalance() {
+  if (zmp_pub_.getNumSubscribers() == 0 && polygon_pub_.getNumSubscribers() == 0) return;
+  const control::BalanceState& balance = host_->controller().output().balance;
+  const ros::Time stamp = ros::Time::now();
+  if (balance.valid) {
+    geometry_msgs::PointStamped zmp;
+    zmp.header.frame_id = odom_frame_;
+    zmp.header.stamp = stamp;
+    zmp.point.x = balance.zmp.x();
+    zmp.point.y = balance.zmp.y();
+    zmp.point.z = balance.zmp.z();
+    zmp_pub_.publish(zmp);
+  }
+  geometry_msgs::PolygonStamped polygon;
+  polygon.header.frame_id = odom_frame_;
+  polygon.header.stamp = stamp;
+  for (const Eigen::Vector2d& v : balance.support_polygon) {
+    geometry_msgs::Point32 p;
+    p.x = static_cast<float>(v.x());
+    p.y = static_cast<float>(v.y());
+    p.z = static_cast<float>(balance.zmp.z());
+    polygon.polygon.points.push_back(p);
+  }
+  polygon_pub_.publish(polygon);
+}
+
+}  // namespace safe_locomotion
