@@ -54,19 +54,22 @@ LegGeometry defaultLegGeometry(Leg side) {
   return g;
 }
 
-LegGeometry legGeometryFromModel(const robot::RobotModel& model, Leg side, const LegUrdfNames& names) {
+namespace {
+
+// The chain waist -> sole of `model`; errors start with `who` (the public function called).
+LegGeometry legFromModel(const robot::RobotModel& model, Leg side, const LegUrdfNames& names, const std::string& who) {
   const std::string sole_name = names.sole_link.empty() ? prefix(side) + "sole" : names.sole_link;
   const int waist = model.linkIndex(names.waist_link);
-  if (waist < 0) throw LegGeometryError("legGeometryFromModel: no link '" + names.waist_link + "'");
+  if (waist < 0) throw LegGeometryError(who + ": no link '" + names.waist_link + "'");
   int link = model.linkIndex(sole_name);
-  if (link < 0) throw LegGeometryError("legGeometryFromModel: no link '" + sole_name + "'");
+  if (link < 0) throw LegGeometryError(who + ": no link '" + sole_name + "'");
 
   // Joints from the sole up to the waist, then reversed into chain order.
   std::vector<const robot::JointInfo*> chain;
   while (link != waist) {
     const int parent_joint = model.links()[static_cast<std::size_t>(link)].parent_joint;
     if (parent_joint < 0)
-      throw LegGeometryError("legGeometryFromModel: '" + sole_name + "' is not below '" + names.waist_link + "'");
+      throw LegGeometryError(who + ": '" + sole_name + "' is not below '" + names.waist_link + "'");
     const robot::JointInfo& joint = model.joints()[static_cast<std::size_t>(parent_joint)];
     chain.push_back(&joint);
     link = joint.parent_link;
@@ -84,16 +87,16 @@ LegGeometry legGeometryFromModel(const robot::RobotModel& model, Leg side, const
   int revolute = 0;
   for (const robot::JointInfo* joint : chain) {
     if ((joint->origin.linear() - Eigen::Matrix3d::Identity()).cwiseAbs().maxCoeff() > 1e-6)
-      throw LegGeometryError("legGeometryFromModel: joint '" + joint->name +
+      throw LegGeometryError(who + ": joint '" + joint->name +
                              "' has a rotated origin; only rpy = 0 along the leg is supported");
     accumulated += joint->origin.translation();
     if (joint->type == robot::JointInfo::Type::kFixed) continue;
     if (joint->type != robot::JointInfo::Type::kRevolute || revolute >= kLegJoints)
-      throw LegGeometryError("legGeometryFromModel: joint '" + joint->name +
+      throw LegGeometryError(who + ": joint '" + joint->name +
                              "' is not one of six revolute leg joints (prismatic, extra joint?)");
     if ((joint->axis - kAxes[static_cast<std::size_t>(revolute)]).norm() > 1e-6) {
       std::ostringstream message;
-      message << "legGeometryFromModel: joint '" << joint->name << "' (leg joint " << revolute
+      message << who << ": joint '" << joint->name << "' (leg joint " << revolute
               << ") has axis (" << joint->axis.transpose() << "), expected +" << kAxisNames[revolute];
       throw LegGeometryError(message.str());
     }
@@ -105,7 +108,7 @@ LegGeometry legGeometryFromModel(const robot::RobotModel& model, Leg side, const
     ++revolute;
   }
   if (revolute != kLegJoints)
-    throw LegGeometryError("legGeometryFromModel: found " + std::to_string(revolute) +
+    throw LegGeometryError(who + ": found " + std::to_string(revolute) +
                            " revolute joints between '" + names.waist_link + "' and '" + sole_name + "', expected 6");
   offsets[kLegJoints] = accumulated;
   g.hip_offset = offsets[0];
@@ -115,13 +118,19 @@ LegGeometry legGeometryFromModel(const robot::RobotModel& model, Leg side, const
   g.shank = offsets[4];
   g.ankle_pitch_to_roll = offsets[5];
   g.ankle_to_sole = offsets[6];
-  if (std::string error = validate(g); !error.empty()) throw LegGeometryError("legGeometryFromModel: " + error);
+  if (std::string error = validate(g); !error.empty()) throw LegGeometryError(who + ": " + error);
   return g;
+}
+
+}  // namespace
+
+LegGeometry legGeometryFromModel(const robot::RobotModel& model, Leg side, const LegUrdfNames& names) {
+  return legFromModel(model, side, names, "legGeometryFromModel");
 }
 
 LegGeometry legGeometryFromUrdfString(const std::string& urdf_xml, Leg side, const LegUrdfNames& names) {
   try {
-    return legGeometryFromModel(robot::RobotModel::fromString(urdf_xml), side, names);
+    return legFromModel(robot::RobotModel::fromString(urdf_xml), side, names, "legGeometryFromUrdf");
   } catch (const robot::RobotModelError& e) {
     throw LegGeometryError(std::string("legGeometryFromUrdf: ") + e.what());
   }
@@ -129,7 +138,7 @@ LegGeometry legGeometryFromUrdfString(const std::string& urdf_xml, Leg side, con
 
 LegGeometry legGeometryFromUrdf(const std::string& urdf_path, Leg side, const LegUrdfNames& names) {
   try {
-    return legGeometryFromModel(robot::RobotModel::fromFile(urdf_path), side, names);
+    return legFromModel(robot::RobotModel::fromFile(urdf_path), side, names, "legGeometryFromUrdf");
   } catch (const robot::RobotModelError& e) {
     throw LegGeometryError(std::string("legGeometryFromUrdf: ") + e.what());
   }

@@ -84,7 +84,6 @@ std::string WalkingController::initialize(const MeasuredState& measured) {
   filtered_load_ = {0.0, 0.0};  // ramps up over filter_time from the posture the robot stands in
   sole_tilt_ = {Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero()};
   mode_ = ControllerMode::kStanding;
-  time_ = measured.time;
   return "";
 }
 
@@ -258,7 +257,6 @@ const ControllerOutput& WalkingController::update(const MeasuredState& measured)
       output_.joints = measured.joints;
     return output_;
   }
-  time_ = measured.time;
   if (mode_ == ControllerMode::kWalking) {
     current_ = generator_.step();
     recordLandings(measured);

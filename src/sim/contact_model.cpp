@@ -12,7 +12,7 @@ SoftConstraint softConstraint(double kp, double kd, double h) {
     throw std::invalid_argument("softConstraint: need finite kp > 0, kd >= 0, h > 0 (got kp=" + std::to_string(kp) +
                                 ", kd=" + std::to_string(kd) + ", h=" + std::to_string(h) + ")");
   }
-  // DESIGN.md section 5: the implicit spring-damper that ODE's soft constraint integrates.
+  // The implicit spring-damper that ODE's soft constraint integrates.
   const double denominator = h * kp + kd;
   return {h * kp / denominator, 1.0 / denominator};
 }

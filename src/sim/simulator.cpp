@@ -144,7 +144,7 @@ void Simulator::step() {
     if (q_ref.size() == q_ref_.size() && q_ref.allFinite()) setJointReferences(q_ref);
   }
 
-  // Position servos as velocity motors: stable and stiff at 1 kHz (DESIGN.md section 5).
+  // Position servos as velocity motors: stable and stiff at 1 kHz.
   for (std::size_t k = 0; k < w.dof_joints.size(); ++k) {
     const double error = q_ref_[k] - state_.q[k];
     const double velocity = std::clamp(config_.servo_gain * error, -w.dof_velocity[k], w.dof_velocity[k]);

@@ -1,4 +1,4 @@
-// ERP/CFM from stiffness and damping (DESIGN.md section 5) and the series combination of sole
+// ERP/CFM from stiffness and damping and the series combination of sole
 // rubber and foothold.
 #include "safe_locomotion/sim/contact_model.hpp"
 

@@ -1,6 +1,6 @@
 // A sole pressed quasi-statically into a foothold of true stiffness k_true measures, as force over
-// the kinematic sole displacement, the series stiffness 1/k = 1/k_true + 1/k_robot (DESIGN.md
-// section 5). The robot hangs in a test rig (base welded) and lowers its left leg.
+// the kinematic sole displacement, the series stiffness 1/k = 1/k_true + 1/k_robot
+// (docs/simulation.md). The robot hangs in a test rig (base welded) and lowers its left leg.
 #include "safe_locomotion/sim/contact_model.hpp"
 #include "safe_locomotion/sim/simulator.hpp"
 #include "sim_test_util.hpp"

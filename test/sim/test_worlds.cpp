@@ -88,9 +88,12 @@ TEST_P(TableIIIBench, WholeMatchesThePaperHalfAndEdgeLess) {
     // tau_y = -h Fx - x Fz, so x_cop = (-tau_y - h Fx) / Fz ahead of the sensor. The sole centre is
     // 2 cm ahead of it; the contact points on the block are centred at the sole centre (whole),
     // 5.3 cm (half: middle and front rows) and 10.6 cm (edge: front row) ahead of it.
+    // The sole's stiction holds its points where they touched the block while the welded rig's leg
+    // pushes sideways (|Fx| up to half of Fz), and that friction's moment moves the pressure by up
+    // to 1 cm; the three contacts stay 5 cm apart.
     const double h = 0.06;
     const double expected_cop[3] = {0.02, 0.02 + 0.053, 0.02 + 0.106};
-    EXPECT_NEAR((-b.torque_y - h * b.force_x) / b.force, expected_cop[contact], 0.005)
+    EXPECT_NEAR((-b.torque_y - h * b.force_x) / b.force, expected_cop[contact], 0.012)
         << row.block << " contact " << contact << " Fx " << b.force_x << " Fz " << b.force;
   }
   std::printf("# %s: whole %.3g, half %.3g, edge %.3g N/m\n", row.block, k[0], k[1], k[2]);

@@ -137,11 +137,8 @@ class WalkingController {
   std::vector<double> landing_due_;  ///< time at which each landed step is measured [s]
   bool preempted_{false};
   bool preempt_requested_{false};
-  double time_{0.0};
   std::array<Eigen::Vector3d, 2> sole_tilt_{Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero()};  ///< [rad]
-  std::array<double, 2> filtered_load_{0.0, 0.0};
-  Eigen::Vector3d previous_lean_{Eigen::Vector3d::Zero()};  ///< waist lean of the last tick [rad]
-  bool lean_valid_{false};  ///< low-passed planned normal load per foot [N]
+  std::array<double, 2> filtered_load_{0.0, 0.0};  ///< low-passed planned normal load per foot [N]
   Eigen::Vector2d sole_size_{0.22, 0.13};  ///< sole rectangle for the stance COG check [m]
 };
 

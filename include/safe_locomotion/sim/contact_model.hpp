@@ -1,4 +1,4 @@
-// Soft contact from physical stiffness and damping (DESIGN.md section 5). ROS-free.
+// Soft contact from physical stiffness and damping. ROS-free.
 #pragma once
 
 namespace safe_locomotion::sim {
