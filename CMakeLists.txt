@@ -73,6 +73,7 @@ catkin_package(
   INCLUDE_DIRS include
   LIBRARIES
     ${PROJECT_NAME}_safety
+    ${PROJECT_NAME}_safety_storage
     ${PROJECT_NAME}_scenario
     ${PROJECT_NAME}_terrain
     ${PROJECT_NAME}_planner
@@ -87,6 +88,7 @@ set(CORE_INCLUDE_DIRS include ${EIGEN3_INCLUDE_DIR})
 # One file per module: the ROS-free core library, its gtests, and its benchmark.
 include(cmake/scenario.cmake)
 include(cmake/safety.cmake)
+include(cmake/safety_storage.cmake)
 include(cmake/terrain.cmake)
 include(cmake/planner.cmake)
 include(cmake/control.cmake)

@@ -4,7 +4,7 @@ add_library(${PROJECT_NAME}_safety_ros
   src/ros/safety_cost_db_ros.cpp
 )
 add_dependencies(${PROJECT_NAME}_safety_ros ${${PROJECT_NAME}_EXPORTED_TARGETS} ${catkin_EXPORTED_TARGETS})
-target_link_libraries(${PROJECT_NAME}_safety_ros ${PROJECT_NAME}_safety ${catkin_LIBRARIES})
+target_link_libraries(${PROJECT_NAME}_safety_ros ${PROJECT_NAME}_safety_storage ${catkin_LIBRARIES})
 
 add_executable(safety_cost_db src/nodes/safety_cost_db_node.cpp)
 target_link_libraries(safety_cost_db ${PROJECT_NAME}_safety_ros ${catkin_LIBRARIES})

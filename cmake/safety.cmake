@@ -1,27 +1,21 @@
-# Stiffness (Eq. 5), safety cost (Eq. 6) and the SQLite safety-cost database: ROS-free.
+# Stiffness (Eq. 5), safety cost (Eq. 6), robust statistics and trial validation: ROS-free, no SQLite.
 add_library(${PROJECT_NAME}_safety
-  src/safety/database_file.cpp
-  src/safety/database_schema.cpp
-  src/safety/database_yaml.cpp
   src/safety/robust_statistics.cpp
   src/safety/safety_cost.cpp
-  src/safety/safety_cost_database.cpp
-  src/safety/sqlite_statement.cpp
   src/safety/stiffness_estimator.cpp
-  src/safety/text_file.cpp
   src/safety/trial_validation.cpp
 )
 target_include_directories(${PROJECT_NAME}_safety PUBLIC ${CORE_INCLUDE_DIRS})
-target_include_directories(${PROJECT_NAME}_safety PRIVATE ${SQLITE3_INCLUDE_DIRS})
-target_link_libraries(${PROJECT_NAME}_safety PRIVATE ${SQLITE3_LIBRARIES} yaml-cpp)
 
 if(CATKIN_ENABLE_TESTING)
   catkin_add_gtest(test_safety_cost test/safety/test_safety_cost.cpp)
   target_link_libraries(test_safety_cost ${PROJECT_NAME}_safety)
   catkin_add_gtest(test_stiffness_estimator test/safety/test_stiffness_estimator.cpp)
   target_link_libraries(test_stiffness_estimator ${PROJECT_NAME}_safety)
-  catkin_add_gtest(test_safety_cost_database test/safety/test_safety_cost_database.cpp)
-  target_link_libraries(test_safety_cost_database ${PROJECT_NAME}_safety ${SQLITE3_LIBRARIES})
+  catkin_add_gtest(test_robust_statistics test/safety/test_robust_statistics.cpp)
+  target_link_libraries(test_robust_statistics ${PROJECT_NAME}_safety)
+  catkin_add_gtest(test_trial_validation test/safety/test_trial_validation.cpp)
+  target_link_libraries(test_trial_validation ${PROJECT_NAME}_safety)
 endif()
 
 install(TARGETS ${PROJECT_NAME}_safety

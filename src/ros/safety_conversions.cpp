@@ -25,7 +25,7 @@ safe_locomotion::Status toMsg(const safety::Outcome& outcome) {
   return status;
 }
 
-safe_locomotion::MaterialCost toMsg(const safety::MaterialEntry& entry) {
+safe_locomotion::MaterialCost toMsg(const safety_storage::MaterialEntry& entry) {
   safe_locomotion::MaterialCost message;
   message.label = entry.label;
   message.known = entry.known;
@@ -56,7 +56,7 @@ safe_locomotion::AscertainmentTrial toMsg(const safety::Trial& trial) {
   return message;
 }
 
-safe_locomotion::MaterialCostArray toMsg(const std::vector<safety::MaterialEntry>& entries,
+safe_locomotion::MaterialCostArray toMsg(const std::vector<safety_storage::MaterialEntry>& entries,
                                          const safety::SafetyCostParameters& parameters) {
   safe_locomotion::MaterialCostArray message;
   message.header.stamp = ros::Time::now();

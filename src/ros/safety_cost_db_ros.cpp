@@ -76,7 +76,7 @@ void SafetyCostDbRos::openDatabase() {
     std::error_code ignored;
     std::filesystem::create_directories(std::filesystem::path(database_path_).parent_path(), ignored);
   }
-  const safety::Outcome outcome = safety::SafetyCostDatabase::open(database_path_, parameters_, &database_);
+  const safety::Outcome outcome = safety_storage::SafetyCostDatabase::open(database_path_, parameters_, &database_);
   if (outcome) {
     open_error_.clear();
     ROS_INFO_NAMED("safety_cost_db", "safety-cost database %s (w = %.3g, k_off = %.3g N/m)",
@@ -97,7 +97,7 @@ bool SafetyCostDbRos::databaseAvailable(Status* status) {
 }
 
 void SafetyCostDbRos::publishTable() {
-  std::vector<safety::MaterialEntry> entries;
+  std::vector<safety_storage::MaterialEntry> entries;
   if (database_ && database_->list(&entries)) table_publisher_.publish(toMsg(entries, parameters_));
 }
 
@@ -116,7 +116,7 @@ void SafetyCostDbRos::diagnose(diagnostic_updater::DiagnosticStatusWrapper& stat
 
 bool SafetyCostDbRos::get(GetMaterialCost::Request& request, GetMaterialCost::Response& response) {
   if (databaseAvailable(&response.status)) {
-    safety::MaterialEntry entry;
+    safety_storage::MaterialEntry entry;
     response.status = toMsg(database_->get(request.label, &entry));
     response.material = toMsg(entry);
   }
@@ -125,7 +125,7 @@ bool SafetyCostDbRos::get(GetMaterialCost::Request& request, GetMaterialCost::Re
 
 bool SafetyCostDbRos::set(SetMaterialCost::Request& request, SetMaterialCost::Response& response) {
   if (databaseAvailable(&response.status)) {
-    safety::MaterialEntry entry;
+    safety_storage::MaterialEntry entry;
     safety::Outcome outcome;
     if (request.mode == SetMaterialCost::Request::BY_COST) {
       outcome = database_->setCost(request.label, request.safety_cost, &entry);
@@ -144,7 +144,7 @@ bool SafetyCostDbRos::set(SetMaterialCost::Request& request, SetMaterialCost::Re
 
 bool SafetyCostDbRos::list(ListMaterialCosts::Request& request, ListMaterialCosts::Response& response) {
   if (databaseAvailable(&response.status)) {
-    std::vector<safety::MaterialEntry> entries;
+    std::vector<safety_storage::MaterialEntry> entries;
     safety::Outcome outcome = database_->list(&entries);
     response.table = toMsg(entries, parameters_);
     if (outcome && request.include_trials) {
@@ -168,7 +168,7 @@ bool SafetyCostDbRos::recordTrial(RecordTrial::Request& request, RecordTrial::Re
     message.stiffness = request.stiffness;
     message.source = request.source;
     safety::Trial trial = ros_conversions::trialFromMsg(message);
-    safety::MaterialEntry entry;
+    safety_storage::MaterialEntry entry;
     const safety::Outcome outcome = database_->recordTrial(&trial, &entry);
     response.status = toMsg(outcome);
     if (outcome) {
@@ -185,7 +185,7 @@ bool SafetyCostDbRos::recordTrial(RecordTrial::Request& request, RecordTrial::Re
 
 bool SafetyCostDbRos::reset(ResetDatabase::Request& request, ResetDatabase::Response& response) {
   if (databaseAvailable(&response.status)) {
-    safety::ResetReport report;
+    safety_storage::ResetReport report;
     const safety::Outcome outcome = database_->reset(request.confirm, request.label, &report);
     response.status = toMsg(outcome);
     response.materials_deleted = report.materials_deleted;
@@ -202,7 +202,7 @@ bool SafetyCostDbRos::reset(ResetDatabase::Request& request, ResetDatabase::Resp
 
 bool SafetyCostDbRos::exportDatabase(ExportDatabase::Request& request, ExportDatabase::Response& response) {
   if (databaseAvailable(&response.status)) {
-    safety::TransferReport report;
+    safety_storage::TransferReport report;
     response.status = toMsg(database_->exportYaml(request.path, request.overwrite, &report));
     response.materials = report.materials;
     response.trials = report.trials_added;
@@ -212,12 +212,12 @@ bool SafetyCostDbRos::exportDatabase(ExportDatabase::Request& request, ExportDat
 
 bool SafetyCostDbRos::importDatabase(ImportDatabase::Request& request, ImportDatabase::Response& response) {
   if (databaseAvailable(&response.status)) {
-    safety::TransferReport report;
+    safety_storage::TransferReport report;
     const safety::Outcome outcome = database_->importYaml(request.path, &report);
     response.status = toMsg(outcome);
     response.trials_added = report.trials_added;
     response.trials_skipped = report.trials_skipped;
-    std::vector<safety::MaterialEntry> entries;
+    std::vector<safety_storage::MaterialEntry> entries;
     if (database_->list(&entries)) response.table = toMsg(entries, parameters_);
     if (outcome && report.trials_added > 0) publishTable();
   }

@@ -1,9 +1,9 @@
-#include "trial_validation.hpp"
+#include "safe_locomotion/safety/trial_validation.hpp"
 
 #include <cmath>
 #include <sstream>
 
-namespace safe_locomotion::safety::detail {
+namespace safe_locomotion::safety {
 namespace {
 
 std::string number(double value) {
@@ -69,4 +69,4 @@ std::string validateManualCost(double safety_cost) {
   return {};
 }
 
-}  // namespace safe_locomotion::safety::detail
+}  // namespace safe_locomotion::safety

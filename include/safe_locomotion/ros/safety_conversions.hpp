@@ -2,7 +2,7 @@
 #pragma once
 
 #include "safe_locomotion/safety/outcome.hpp"
-#include "safe_locomotion/safety/safety_cost_database.hpp"
+#include "safe_locomotion/safety_storage/safety_cost_database.hpp"
 
 #include <safe_locomotion/AscertainmentTrial.h>
 #include <safe_locomotion/MaterialCost.h>
@@ -14,9 +14,9 @@
 namespace safe_locomotion::ros_conversions {
 
 safe_locomotion::Status toMsg(const safety::Outcome& outcome);
-safe_locomotion::MaterialCost toMsg(const safety::MaterialEntry& entry);
+safe_locomotion::MaterialCost toMsg(const safety_storage::MaterialEntry& entry);
 safe_locomotion::AscertainmentTrial toMsg(const safety::Trial& trial);
-safe_locomotion::MaterialCostArray toMsg(const std::vector<safety::MaterialEntry>& entries,
+safe_locomotion::MaterialCostArray toMsg(const std::vector<safety_storage::MaterialEntry>& entries,
                                          const safety::SafetyCostParameters& parameters);
 
 /// The request fields of a trial (label, pose, dF, dP, k, source); id, stamp and cost stay 0.

@@ -1,7 +1,7 @@
 // ROS wrapper of the safety-cost database: parameters, services, the latched table topic, diagnostics.
 #pragma once
 
-#include "safe_locomotion/safety/safety_cost_database.hpp"
+#include "safe_locomotion/safety_storage/safety_cost_database.hpp"
 
 #include <diagnostic_updater/diagnostic_updater.h>
 #include <ros/ros.h>
@@ -45,7 +45,7 @@ class SafetyCostDbRos {
   ros::NodeHandle private_nh_;
   std::string database_path_;
   safety::SafetyCostParameters parameters_;
-  std::unique_ptr<safety::SafetyCostDatabase> database_;
+  std::unique_ptr<safety_storage::SafetyCostDatabase> database_;
   std::string open_error_;  // why the database is unavailable; empty when open
   bool configured_{false};
   std::uint64_t requests_{0};

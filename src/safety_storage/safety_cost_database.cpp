@@ -1,11 +1,11 @@
-#include "safe_locomotion/safety/safety_cost_database.hpp"
+#include "safe_locomotion/safety_storage/safety_cost_database.hpp"
 
 #include "database_file.hpp"
 #include "database_yaml.hpp"
 #include "safe_locomotion/safety/robust_statistics.hpp"
 #include "sqlite_statement.hpp"
 #include "text_file.hpp"
-#include "trial_validation.hpp"
+#include "safe_locomotion/safety/trial_validation.hpp"
 
 #include <chrono>
 #include <cmath>
@@ -15,7 +15,7 @@
 #include <optional>
 #include <utility>
 
-namespace safe_locomotion::safety {
+namespace safe_locomotion::safety_storage {
 
 struct SafetyCostDatabase::Connection {
   detail::SqliteHandle db;
@@ -124,11 +124,11 @@ MaterialEntry combine(const MaterialRow& row, const std::vector<double>& stiffne
   entry.first_update = row.first_update;
   entry.last_update = row.last_update;
   if (!stiffnesses.empty()) {
-    entry.stiffness = median(stiffnesses);
-    entry.stiffness_spread = robustSpread(stiffnesses);
+    entry.stiffness = safety::median(stiffnesses);
+    entry.stiffness_spread = safety::robustSpread(stiffnesses);
   }
   entry.manual = row.manual_cost.has_value();
-  entry.safety_cost = entry.manual ? *row.manual_cost : safetyCost(entry.stiffness, parameters);
+  entry.safety_cost = entry.manual ? *row.manual_cost : safety::safetyCost(entry.stiffness, parameters);
   return entry;
 }
 
@@ -244,7 +244,7 @@ Outcome SafetyCostDatabase::open(const std::string& path, const SafetyCostParame
                                  std::unique_ptr<SafetyCostDatabase>* database) {
   if (database == nullptr) return invalid("no output database given");
   database->reset();
-  const std::string problem = validate(parameters);
+  const std::string problem = safety::validate(parameters);
   if (!problem.empty()) return invalid(problem);
   if (path.empty()) return invalid("database path is empty");
   try {
@@ -261,13 +261,13 @@ Outcome SafetyCostDatabase::open(const std::string& path, const SafetyCostParame
 
 Outcome SafetyCostDatabase::recordTrial(Trial* trial, MaterialEntry* updated) {
   if (trial == nullptr) return invalid("no trial given");
-  const std::string problem = detail::validateNewTrial(*trial);
+  const std::string problem = safety::validateNewTrial(*trial);
   if (!problem.empty()) return invalid("trial rejected, nothing stored: " + problem);
   Trial stored = *trial;
   if (stored.stamp == 0.0) stored.stamp = now();
   if (stored.stiffness == 0.0) stored.stiffness = stored.delta_force / stored.delta_position;  // Eq. 5
   if (stored.source.empty()) stored.source = "ascertainment";
-  stored.safety_cost = safetyCost(stored.stiffness, parameters_);  // Eq. 6, parameters at record time
+  stored.safety_cost = safety::safetyCost(stored.stiffness, parameters_);  // Eq. 6, parameters at record time
   if (connection_->read_only) {
     return Outcome::error(OutcomeCode::kStorageError, "database '" + path_ + "' is read-only; nothing stored");
   }
@@ -289,7 +289,7 @@ Outcome SafetyCostDatabase::recordTrial(Trial* trial, MaterialEntry* updated) {
 
 Outcome SafetyCostDatabase::setCost(const std::string& label, double safety_cost, MaterialEntry* updated) {
   if (label.empty()) return invalid("label must not be empty");
-  const std::string problem = detail::validateManualCost(safety_cost);
+  const std::string problem = safety::validateManualCost(safety_cost);
   if (!problem.empty()) return invalid("manual " + problem + "; nothing stored");
   if (connection_->read_only) {
     return Outcome::error(OutcomeCode::kStorageError, "database '" + path_ + "' is read-only; nothing stored");
@@ -477,4 +477,4 @@ Outcome SafetyCostDatabase::integrityCheck() const {
   });
 }
 
-}  // namespace safe_locomotion::safety
+}  // namespace safe_locomotion::safety_storage

@@ -9,7 +9,7 @@
 #include <stdexcept>
 #include <string>
 
-namespace safe_locomotion::safety::detail {
+namespace safe_locomotion::safety_storage::detail {
 
 /// A SQLite call failed; what() names the operation and SQLite's message.
 class StorageFailure : public std::runtime_error {
@@ -79,4 +79,4 @@ class Transaction {
 std::int64_t queryInt64(sqlite3* db, const char* sql);
 std::string queryText(sqlite3* db, const char* sql);
 
-}  // namespace safe_locomotion::safety::detail
+}  // namespace safe_locomotion::safety_storage::detail

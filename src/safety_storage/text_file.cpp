@@ -15,7 +15,7 @@
 #include <utility>
 #include <vector>
 
-namespace safe_locomotion::safety::detail {
+namespace safe_locomotion::safety_storage::detail {
 namespace {
 
 namespace fs = std::filesystem;
@@ -104,4 +104,4 @@ Outcome readTextFile(const std::string& path, std::string* text) {
   return Outcome::ok();
 }
 
-}  // namespace safe_locomotion::safety::detail
+}  // namespace safe_locomotion::safety_storage::detail

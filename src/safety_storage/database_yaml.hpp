@@ -2,14 +2,14 @@
 // and reading it back with every field checked before anything is stored.
 #pragma once
 
-#include "safe_locomotion/safety/safety_cost_database.hpp"
+#include "safe_locomotion/safety_storage/safety_cost_database.hpp"
 
 #include <cstdint>
 #include <optional>
 #include <string>
 #include <vector>
 
-namespace safe_locomotion::safety::detail {
+namespace safe_locomotion::safety_storage::detail {
 
 /// One material as exported.
 struct MaterialRecord {
@@ -36,4 +36,4 @@ std::string toYaml(const DatabaseDump& dump);
 /// used in messages), and `dump` untouched, when anything is wrong.
 Outcome fromYaml(const std::string& text, const std::string& source_name, DatabaseDump* dump);
 
-}  // namespace safe_locomotion::safety::detail
+}  // namespace safe_locomotion::safety_storage::detail

@@ -1,12 +1,12 @@
 #include "database_schema.hpp"
 
-#include "safe_locomotion/safety/safety_cost_database.hpp"
+#include "safe_locomotion/safety_storage/safety_cost_database.hpp"
 #include "sqlite_statement.hpp"
 
 #include <algorithm>
 #include <string>
 
-namespace safe_locomotion::safety::detail {
+namespace safe_locomotion::safety_storage::detail {
 namespace {
 
 constexpr int kCurrentVersion = SafetyCostDatabase::kSchemaVersion;
@@ -116,4 +116,4 @@ void migrateToCurrent(sqlite3* db) {
   transaction.commit();
 }
 
-}  // namespace safe_locomotion::safety::detail
+}  // namespace safe_locomotion::safety_storage::detail

@@ -7,7 +7,7 @@
 #include <string>
 #include <vector>
 
-namespace safe_locomotion::safety::detail {
+namespace safe_locomotion::safety_storage::detail {
 
 /// PRAGMA application_id of every safe_locomotion safety-cost database ("SLCD").
 constexpr std::int32_t kApplicationId = 0x534C4344;
@@ -36,4 +36,4 @@ SchemaVerdict judge(const SchemaState& state, std::string* reason);
 /// re-checks the version inside it, so concurrent openers migrate once. Throws StorageFailure.
 void migrateToCurrent(sqlite3* db);
 
-}  // namespace safe_locomotion::safety::detail
+}  // namespace safe_locomotion::safety_storage::detail

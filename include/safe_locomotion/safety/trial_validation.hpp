@@ -1,11 +1,11 @@
-// What makes a trial acceptable to store: shared by recordTrial() and importYaml().
+// What makes a trial acceptable to store: shared by the database's recordTrial() and importYaml().
 #pragma once
 
-#include "safe_locomotion/safety/safety_cost_database.hpp"
+#include "safe_locomotion/safety/trial.hpp"
 
 #include <string>
 
-namespace safe_locomotion::safety::detail {
+namespace safe_locomotion::safety {
 
 /// A given stiffness may differ from dF/dP (Eq. 5) by at most this fraction.
 constexpr double kStiffnessTolerance = 0.02;
@@ -22,4 +22,4 @@ std::string validateStoredTrial(const Trial& trial);
 /// Empty when a manual safety cost is valid (finite, >= 0), else the reason.
 std::string validateManualCost(double safety_cost);
 
-}  // namespace safe_locomotion::safety::detail
+}  // namespace safe_locomotion::safety

@@ -1,6 +1,6 @@
 #include "database_yaml.hpp"
 
-#include "trial_validation.hpp"
+#include "safe_locomotion/safety/trial_validation.hpp"
 
 #include <yaml-cpp/yaml.h>
 
@@ -11,7 +11,7 @@
 #include <stdexcept>
 #include <system_error>
 
-namespace safe_locomotion::safety::detail {
+namespace safe_locomotion::safety_storage::detail {
 namespace {
 
 constexpr const char* kFormatName = "safe_locomotion/safety_cost_database";
@@ -151,7 +151,7 @@ Trial readTrial(const YAML::Node& node, const std::string& where, const std::str
   trial.stiffness = numberField(node, where, "stiffness");
   trial.safety_cost = numberField(node, where, "safety_cost");
   trial.source = text(node, where, "source");
-  const std::string problem = validateStoredTrial(trial);
+  const std::string problem = safety::validateStoredTrial(trial);
   if (!problem.empty()) fail(where, problem);
   return trial;
 }
@@ -164,7 +164,7 @@ MaterialRecord readMaterial(const YAML::Node& node, const std::string& where) {
   const YAML::Node manual = field(node, where, "manual_cost");
   if (!manual.IsNull()) {
     material.manual_cost = number(manual, at(where, "manual_cost"));
-    const std::string problem = validateManualCost(*material.manual_cost);
+    const std::string problem = safety::validateManualCost(*material.manual_cost);
     if (!problem.empty()) fail(at(where, "manual_cost"), problem);
   }
   material.first_update = numberField(node, where, "first_update");
@@ -195,7 +195,7 @@ DatabaseDump readDump(const YAML::Node& root) {
   requireMap(parameters, "parameters", {"weight", "stiffness_offset"});
   dump.parameters.weight = numberField(parameters, "parameters", "weight");
   dump.parameters.stiffness_offset = numberField(parameters, "parameters", "stiffness_offset");
-  const std::string problem = validate(dump.parameters);
+  const std::string problem = safety::validate(dump.parameters);
   if (!problem.empty()) fail("parameters", problem);
   const YAML::Node materials = field(root, "", "materials");
   if (!materials.IsSequence()) fail("materials", "must be a list");
@@ -239,4 +239,4 @@ Outcome fromYaml(const std::string& text, const std::string& source_name, Databa
   }
 }
 
-}  // namespace safe_locomotion::safety::detail
+}  // namespace safe_locomotion::safety_storage::detail

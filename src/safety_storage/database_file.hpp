@@ -6,7 +6,7 @@
 
 #include <string>
 
-namespace safe_locomotion::safety::detail {
+namespace safe_locomotion::safety_storage::detail {
 
 struct OpenedDatabase {
   SqliteHandle db;
@@ -17,4 +17,4 @@ struct OpenedDatabase {
 /// when writable). Throws StorageFailure with a sentence naming the file and the reason.
 OpenedDatabase openDatabaseFile(const std::string& path);
 
-}  // namespace safe_locomotion::safety::detail
+}  // namespace safe_locomotion::safety_storage::detail

@@ -11,7 +11,7 @@
 #include <fstream>
 #include <system_error>
 
-namespace safe_locomotion::safety::detail {
+namespace safe_locomotion::safety_storage::detail {
 namespace {
 
 namespace fs = std::filesystem;
@@ -165,4 +165,4 @@ OpenedDatabase openDatabaseFile(const std::string& path_text) {
   }
 }
 
-}  // namespace safe_locomotion::safety::detail
+}  // namespace safe_locomotion::safety_storage::detail

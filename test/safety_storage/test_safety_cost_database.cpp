@@ -1,7 +1,7 @@
 // The safety-cost database: Table IV through the database, robust combination of trials, bad input,
 // files that are not ours, read-only files, reset with backup, YAML export/import.
 #include "safe_locomotion/safety/robust_statistics.hpp"
-#include "safe_locomotion/safety/safety_cost_database.hpp"
+#include "safe_locomotion/safety_storage/safety_cost_database.hpp"
 
 #include <gtest/gtest.h>
 #include <sqlite3.h>
@@ -23,7 +23,9 @@
 #include <vector>
 
 namespace fs = std::filesystem;
-using namespace safe_locomotion::safety;
+using namespace safe_locomotion::safety_storage;
+using safe_locomotion::safety::kMadToSigma;
+using safe_locomotion::safety::safetyCost;
 
 namespace {
 
@@ -189,29 +191,6 @@ void populate(SafetyCostDatabase& database) {
 }
 
 }  // namespace
-
-// ---- robust statistics ----
-
-TEST(RobustStatistics, MedianAndSpread) {
-  struct Case {
-    std::vector<double> values;
-    double median;
-    double spread;
-  };
-  const Case cases[] = {
-      {{5.0}, 5.0, 0.0},
-      {{3.0, 1.0, 2.0}, 2.0, kMadToSigma * 1.0},
-      {{4.0, 1.0, 3.0, 2.0}, 2.5, kMadToSigma * 1.0},
-      {{1e4, 1.1e4, 9e4}, 1.1e4, kMadToSigma * 1e3},  // the outlier moves neither
-  };
-  for (const auto& c : cases) {
-    EXPECT_DOUBLE_EQ(median(c.values), c.median) << c.values.size() << " values";
-    EXPECT_DOUBLE_EQ(robustSpread(c.values), c.spread) << c.values.size() << " values";
-  }
-  EXPECT_THROW(median({}), std::invalid_argument);
-  EXPECT_THROW(median({1.0, kNan}), std::invalid_argument);
-  EXPECT_THROW(robustSpread({kInf}), std::invalid_argument);
-}
 
 // ---- the paper's numbers ----
 

@@ -1,6 +1,6 @@
 #include "sqlite_statement.hpp"
 
-namespace safe_locomotion::safety::detail {
+namespace safe_locomotion::safety_storage::detail {
 
 void check(sqlite3* db, int rc, const std::string& what) {
   if (rc == SQLITE_OK || rc == SQLITE_ROW || rc == SQLITE_DONE) return;
@@ -102,4 +102,4 @@ std::string queryText(sqlite3* db, const char* sql) {
   return statement.columnText(0);
 }
 
-}  // namespace safe_locomotion::safety::detail
+}  // namespace safe_locomotion::safety_storage::detail

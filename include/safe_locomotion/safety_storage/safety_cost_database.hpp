@@ -1,4 +1,6 @@
 // The safety-cost database: per material label, what the robot measured. ROS-free, on SQLite.
+// The validation and the mathematics (Eq. 5, Eq. 6, the robust statistics) are the `safety` library's;
+// this library (`safety_storage`) adds the file, its schema and the YAML export.
 //
 // Storage: one SQLite file, WAL journal, synchronous=FULL, one transaction per write, a versioned
 // schema (PRAGMA user_version) migrated forward on open. Every trial is its own row and is never
@@ -12,36 +14,21 @@
 
 #include "safe_locomotion/safety/outcome.hpp"
 #include "safe_locomotion/safety/safety_cost.hpp"
-
-#include <Eigen/Core>
-#include <Eigen/Geometry>
+#include "safe_locomotion/safety/trial.hpp"
 
 #include <cstdint>
 #include <memory>
 #include <string>
 #include <vector>
 
-namespace safe_locomotion::safety {
+namespace safe_locomotion::safety_storage {
 
-/// A pose with the name of its frame.
-struct StampedPose {
-  std::string frame_id;
-  Eigen::Vector3d position{Eigen::Vector3d::Zero()};                 ///< [m]
-  Eigen::Quaterniond orientation{Eigen::Quaterniond::Identity()};    ///< unit quaternion
-};
-
-/// One ascertainment trial as stored.
-struct Trial {
-  std::int64_t id{0};            ///< row id, assigned on record
-  double stamp{0.0};             ///< wall time [s since the Unix epoch]; 0 on record = now
-  std::string label;             ///< material label, non-empty
-  StampedPose foothold;          ///< where it was measured
-  double delta_force{0.0};       ///< dF_z [N], > 0
-  double delta_position{0.0};    ///< dP_z [m], > 0
-  double stiffness{0.0};         ///< k [N/m]; 0 on record = dF_z / dP_z (Eq. 5)
-  double safety_cost{0.0};       ///< c_s of this trial (Eq. 6 with the parameters at record time)
-  std::string source;            ///< "ascertainment", "manual", "import:<file>", ...; "" on record = "ascertainment"
-};
+// The storage speaks the safety core's types.
+using safety::Outcome;
+using safety::OutcomeCode;
+using safety::SafetyCostParameters;
+using safety::StampedPose;
+using safety::Trial;
 
 /// What the database knows about one material.
 struct MaterialEntry {
@@ -130,4 +117,4 @@ class SafetyCostDatabase {
   std::unique_ptr<Connection> connection_;
 };
 
-}  // namespace safe_locomotion::safety
+}  // namespace safe_locomotion::safety_storage

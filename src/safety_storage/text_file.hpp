@@ -5,7 +5,10 @@
 
 #include <string>
 
-namespace safe_locomotion::safety::detail {
+namespace safe_locomotion::safety_storage::detail {
+
+using safety::Outcome;
+using safety::OutcomeCode;
 
 /// Writes `text` to a temporary file beside `path`, syncs it, then moves it into place. An existing
 /// `path` is kept (kStorageError, `*exists` set when given) unless `overwrite`.
@@ -14,4 +17,4 @@ Outcome writeTextFile(const std::string& path, const std::string& text, bool ove
 /// Reads a whole file; kNotFound when it does not exist, kStorageError when it cannot be read.
 Outcome readTextFile(const std::string& path, std::string* text);
 
-}  // namespace safe_locomotion::safety::detail
+}  // namespace safe_locomotion::safety_storage::detail
