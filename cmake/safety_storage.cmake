@@ -4,6 +4,7 @@ add_library(${PROJECT_NAME}_safety_storage
   src/safety_storage/database_file.cpp
   src/safety_storage/database_schema.cpp
   src/safety_storage/database_yaml.cpp
+  src/safety_storage/file_permissions.cpp
   src/safety_storage/safety_cost_database.cpp
   src/safety_storage/sqlite_statement.cpp
   src/safety_storage/text_file.cpp

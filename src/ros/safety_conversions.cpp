@@ -73,9 +73,8 @@ safety::Trial trialFromMsg(const safe_locomotion::AscertainmentTrial& message) {
   trial.foothold.frame_id = message.foothold.header.frame_id;
   const auto& q = message.foothold.pose.orientation;
   tf2::fromMsg(message.foothold.pose.position, trial.foothold.position);
-  // An all-zero quaternion (an unset message field) means "no orientation given": identity.
-  const bool unset = q.x == 0.0 && q.y == 0.0 && q.z == 0.0 && q.w == 0.0;
-  trial.foothold.orientation = unset ? Eigen::Quaterniond::Identity() : Eigen::Quaterniond(q.w, q.x, q.y, q.z);
+  // Passed on as given, an all-zero (unset) quaternion included: the core refuses what is not unit.
+  trial.foothold.orientation = Eigen::Quaterniond(q.w, q.x, q.y, q.z);
   trial.delta_force = message.delta_force;
   trial.delta_position = message.delta_position;
   trial.stiffness = message.stiffness;

@@ -6,7 +6,9 @@
 
 #include <cmath>
 #include <cstdlib>
+#include <exception>
 #include <filesystem>
+#include <string>
 
 namespace safe_locomotion {
 namespace {
@@ -28,6 +30,18 @@ bool finish(const Status& status, const char* service, std::uint64_t* failed) {
     ROS_WARN_NAMED("safety_cost_db", "%s: %s", service, status.message.c_str());
   }
   return true;  // the response carries the status; a false return would hide it from the client
+}
+
+// Runs a request's body. The core never throws; should anything else (a bug, memory) throw, the
+// client still gets a response with INTERNAL_ERROR instead of a failed service call.
+template <typename Body>
+void answer(Status* status, Body&& body) {
+  try {
+    body();
+  } catch (const std::exception& error) {
+    status->code = Status::INTERNAL_ERROR;
+    status->message = std::string("internal error, nothing changed: ") + error.what();
+  }
 }
 
 }  // namespace
@@ -115,16 +129,16 @@ void SafetyCostDbRos::diagnose(diagnostic_updater::DiagnosticStatusWrapper& stat
 }
 
 bool SafetyCostDbRos::get(GetMaterialCost::Request& request, GetMaterialCost::Response& response) {
-  if (databaseAvailable(&response.status)) {
+  if (databaseAvailable(&response.status)) answer(&response.status, [&] {
     safety_storage::MaterialEntry entry;
     response.status = toMsg(database_->get(request.label, &entry));
     response.material = toMsg(entry);
-  }
+  });
   return finish(response.status, "get", &failed_requests_);
 }
 
 bool SafetyCostDbRos::set(SetMaterialCost::Request& request, SetMaterialCost::Response& response) {
-  if (databaseAvailable(&response.status)) {
+  if (databaseAvailable(&response.status)) answer(&response.status, [&] {
     safety_storage::MaterialEntry entry;
     safety::Outcome outcome;
     if (request.mode == SetMaterialCost::Request::BY_COST) {
@@ -138,12 +152,12 @@ bool SafetyCostDbRos::set(SetMaterialCost::Request& request, SetMaterialCost::Re
     response.status = toMsg(outcome);
     response.material = toMsg(entry);
     if (outcome) publishTable();
-  }
+  });
   return finish(response.status, "set", &failed_requests_);
 }
 
 bool SafetyCostDbRos::list(ListMaterialCosts::Request& request, ListMaterialCosts::Response& response) {
-  if (databaseAvailable(&response.status)) {
+  if (databaseAvailable(&response.status)) answer(&response.status, [&] {
     std::vector<safety_storage::MaterialEntry> entries;
     safety::Outcome outcome = database_->list(&entries);
     response.table = toMsg(entries, parameters_);
@@ -154,12 +168,12 @@ bool SafetyCostDbRos::list(ListMaterialCosts::Request& request, ListMaterialCost
       for (const auto& trial : trials) response.trials.push_back(toMsg(trial));
     }
     response.status = toMsg(outcome);
-  }
+  });
   return finish(response.status, "list", &failed_requests_);
 }
 
 bool SafetyCostDbRos::recordTrial(RecordTrial::Request& request, RecordTrial::Response& response) {
-  if (databaseAvailable(&response.status)) {
+  if (databaseAvailable(&response.status)) answer(&response.status, [&] {
     AscertainmentTrial message;
     message.label = request.label;
     message.foothold = request.foothold;
@@ -179,12 +193,12 @@ bool SafetyCostDbRos::recordTrial(RecordTrial::Request& request, RecordTrial::Re
                      entry.safety_cost, entry.trial_count);
       publishTable();
     }
-  }
+  });
   return finish(response.status, "record_trial", &failed_requests_);
 }
 
 bool SafetyCostDbRos::reset(ResetDatabase::Request& request, ResetDatabase::Response& response) {
-  if (databaseAvailable(&response.status)) {
+  if (databaseAvailable(&response.status)) answer(&response.status, [&] {
     safety_storage::ResetReport report;
     const safety::Outcome outcome = database_->reset(request.confirm, request.label, &report);
     response.status = toMsg(outcome);
@@ -196,22 +210,22 @@ bool SafetyCostDbRos::reset(ResetDatabase::Request& request, ResetDatabase::Resp
                      report.materials_deleted, report.trials_deleted, report.backup_path.c_str());
       publishTable();
     }
-  }
+  });
   return finish(response.status, "reset", &failed_requests_);
 }
 
 bool SafetyCostDbRos::exportDatabase(ExportDatabase::Request& request, ExportDatabase::Response& response) {
-  if (databaseAvailable(&response.status)) {
+  if (databaseAvailable(&response.status)) answer(&response.status, [&] {
     safety_storage::TransferReport report;
     response.status = toMsg(database_->exportYaml(request.path, request.overwrite, &report));
     response.materials = report.materials;
     response.trials = report.trials_added;
-  }
+  });
   return finish(response.status, "export", &failed_requests_);
 }
 
 bool SafetyCostDbRos::importDatabase(ImportDatabase::Request& request, ImportDatabase::Response& response) {
-  if (databaseAvailable(&response.status)) {
+  if (databaseAvailable(&response.status)) answer(&response.status, [&] {
     safety_storage::TransferReport report;
     const safety::Outcome outcome = database_->importYaml(request.path, &report);
     response.status = toMsg(outcome);
@@ -219,8 +233,8 @@ bool SafetyCostDbRos::importDatabase(ImportDatabase::Request& request, ImportDat
     response.trials_skipped = report.trials_skipped;
     std::vector<safety_storage::MaterialEntry> entries;
     if (database_->list(&entries)) response.table = toMsg(entries, parameters_);
-    if (outcome && report.trials_added > 0) publishTable();
-  }
+    if (outcome && report.materials > 0) publishTable();
+  });
   return finish(response.status, "import", &failed_requests_);
 }
 

@@ -1,8 +1,7 @@
 #include "database_file.hpp"
 
 #include "database_schema.hpp"
-
-#include <unistd.h>
+#include "file_permissions.hpp"
 
 #include <array>
 #include <cctype>
@@ -17,17 +16,6 @@ namespace {
 namespace fs = std::filesystem;
 
 constexpr int kBusyTimeoutMs = 5000;
-
-// Writable for us and meant to be: root ignores permission bits, so a file or directory whose write
-// bits are all cleared (chmod 444 / 555) is treated as read-only for everyone.
-bool writable(const fs::path& path) {
-  std::error_code error;
-  const fs::perms perms = fs::status(path, error).permissions();
-  if (error) return false;
-  const bool any_write_bit = (perms & (fs::perms::owner_write | fs::perms::group_write | fs::perms::others_write)) !=
-                             fs::perms::none;
-  return any_write_bit && ::access(path.c_str(), W_OK) == 0;
-}
 
 // First 16 bytes of every SQLite 3 file; a non-empty file without them is not a database.
 bool hasSqliteHeader(const fs::path& path) {
@@ -64,20 +52,13 @@ SqliteHandle openProbed(const std::string& name, int flags) {
   return db;
 }
 
-// Read-only connection; a WAL database in a directory we cannot write needs the immutable form,
-// which is safe only when no writer is active (no -wal file).
+// Read-only connection, also for judging a file before it is known to be ours. A plain read-only
+// connection to a WAL database creates -wal and -shm files beside it (whenever the directory lets
+// it, as it always does for root) and leaves them there. So without a writer's -wal file the
+// immutable form is used: it reads only the file itself (no -wal/-shm, no locks, no checkpoint) and
+// is exact while no writer is active (none of our processes writes a file it judges read-only).
+// With a -wal file a writer may be active: read through it.
 SqliteHandle openReadOnly(const fs::path& path) {
-  try {
-    return openProbed(path.string(), SQLITE_OPEN_READONLY);
-  } catch (const StorageFailure&) {
-    if (fs::exists(path.string() + "-wal")) throw;
-    return openProbed(fileUri(path, "immutable=1"), SQLITE_OPEN_READONLY | SQLITE_OPEN_URI);
-  }
-}
-
-// For judging a file before it is known to be ours: the immutable form reads only the file itself
-// (no -wal/-shm created, no locks). With a -wal present a writer may be active: read it properly.
-SqliteHandle openForInspection(const fs::path& path) {
   if (fs::exists(path.string() + "-wal")) return openProbed(path.string(), SQLITE_OPEN_READONLY);
   return openProbed(fileUri(path, "immutable=1"), SQLITE_OPEN_READONLY | SQLITE_OPEN_URI);
 }
@@ -115,7 +96,7 @@ OpenedDatabase openDatabaseFile(const std::string& path_text) {
   if (!fs::is_directory(directory, error)) {
     throw fail("directory '" + directory.string() + "' does not exist (it is not created)");
   }
-  const bool directory_writable = writable(directory);
+  const bool directory_writable = writableByModeBits(directory);
   const fs::file_status status = fs::status(path, error);
   if (!fs::exists(status)) {
     if (!directory_writable) throw fail("does not exist and directory '" + directory.string() + "' is read-only");
@@ -130,13 +111,13 @@ OpenedDatabase openDatabaseFile(const std::string& path_text) {
   if (error) throw fail("cannot read its size: " + error.message());
   if (size > 0 && !hasSqliteHeader(path)) throw fail("is not a SQLite database (no SQLite header); left untouched");
 
-  const bool may_write = directory_writable && writable(path);
+  const bool may_write = directory_writable && writableByModeBits(path);
   std::string reason;
   SchemaVerdict verdict = SchemaVerdict::kNeedsMigration;  // an empty file is an empty SQLite database
   if (size > 0) {
     // Judge without writing anything: no checkpoint on close, no -wal/-shm files left beside it.
     try {
-      verdict = judge(readSchemaState(openForInspection(path).get()), &reason);
+      verdict = judge(readSchemaState(openReadOnly(path).get()), &reason);
     } catch (const StorageFailure& failure) {
       throw fail(std::string("cannot be read as a SQLite database (") + failure.what() + "); left untouched");
     }

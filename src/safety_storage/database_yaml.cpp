@@ -160,7 +160,8 @@ MaterialRecord readMaterial(const YAML::Node& node, const std::string& where) {
   requireMap(node, where, {"label", "manual_cost", "first_update", "last_update", "combined", "trials"});
   MaterialRecord material;
   material.label = text(node, where, "label");
-  if (material.label.empty()) fail(at(where, "label"), "must not be empty");
+  const std::string label_problem = safety::validateLabel(material.label);
+  if (!label_problem.empty()) fail(at(where, "label"), label_problem);
   const YAML::Node manual = field(node, where, "manual_cost");
   if (!manual.IsNull()) {
     material.manual_cost = number(manual, at(where, "manual_cost"));

@@ -11,6 +11,7 @@
 #include <cmath>
 #include <ctime>
 #include <exception>
+#include <stdexcept>
 #include <map>
 #include <optional>
 #include <utility>
@@ -246,7 +247,8 @@ Outcome SafetyCostDatabase::open(const std::string& path, const SafetyCostParame
   database->reset();
   const std::string problem = safety::validate(parameters);
   if (!problem.empty()) return invalid(problem);
-  if (path.empty()) return invalid("database path is empty");
+  const std::string path_problem = detail::validatePath(path);
+  if (!path_problem.empty()) return invalid("database " + path_problem);
   try {
     detail::OpenedDatabase opened = detail::openDatabaseFile(path);
     auto connection = std::make_unique<Connection>();
@@ -267,7 +269,11 @@ Outcome SafetyCostDatabase::recordTrial(Trial* trial, MaterialEntry* updated) {
   if (stored.stamp == 0.0) stored.stamp = now();
   if (stored.stiffness == 0.0) stored.stiffness = stored.delta_force / stored.delta_position;  // Eq. 5
   if (stored.source.empty()) stored.source = "ascertainment";
-  stored.safety_cost = safety::safetyCost(stored.stiffness, parameters_);  // Eq. 6, parameters at record time
+  try {
+    stored.safety_cost = safety::safetyCost(stored.stiffness, parameters_);  // Eq. 6, parameters at record time
+  } catch (const std::invalid_argument& error) {  // not reached: the ranges keep Eq. 6 finite
+    return invalid(std::string("trial rejected, nothing stored: ") + error.what());
+  }
   if (connection_->read_only) {
     return Outcome::error(OutcomeCode::kStorageError, "database '" + path_ + "' is read-only; nothing stored");
   }
@@ -288,7 +294,8 @@ Outcome SafetyCostDatabase::recordTrial(Trial* trial, MaterialEntry* updated) {
 }
 
 Outcome SafetyCostDatabase::setCost(const std::string& label, double safety_cost, MaterialEntry* updated) {
-  if (label.empty()) return invalid("label must not be empty");
+  const std::string label_problem = safety::validateLabel(label);
+  if (!label_problem.empty()) return invalid(label_problem + "; nothing stored");
   const std::string problem = safety::validateManualCost(safety_cost);
   if (!problem.empty()) return invalid("manual " + problem + "; nothing stored");
   if (connection_->read_only) {
@@ -312,10 +319,8 @@ Outcome SafetyCostDatabase::setCost(const std::string& label, double safety_cost
 }
 
 Outcome SafetyCostDatabase::setStiffness(const std::string& label, double stiffness, MaterialEntry* updated) {
-  if (!std::isfinite(stiffness) || stiffness <= 0.0) {
-    return invalid("manual stiffness must be finite and > 0 [N/m], got " + std::to_string(stiffness) +
-                   "; nothing stored");
-  }
+  const std::string problem = safety::validateManualStiffness(stiffness);
+  if (!problem.empty()) return invalid(problem + "; nothing stored");
   constexpr double kManualPress = 1e-3;  // [m]: the manual trial reads as a 1 mm press
   Trial trial;
   trial.label = label;
@@ -328,7 +333,8 @@ Outcome SafetyCostDatabase::setStiffness(const std::string& label, double stiffn
 
 Outcome SafetyCostDatabase::get(const std::string& label, MaterialEntry* entry) const {
   if (entry == nullptr) return invalid("no output entry given");
-  if (label.empty()) return invalid("label must not be empty");
+  const std::string problem = safety::validateLabel(label);
+  if (!problem.empty()) return invalid(problem);
   return guarded(path_, [&] {
     sqlite3* db = connection_->db.get();
     Transaction transaction(db, Transaction::Kind::kRead);
@@ -357,6 +363,10 @@ Outcome SafetyCostDatabase::list(std::vector<MaterialEntry>* entries) const {
 
 Outcome SafetyCostDatabase::trials(const std::string& label, std::vector<Trial>* trials) const {
   if (trials == nullptr) return invalid("no output list given");
+  if (!label.empty()) {
+    const std::string problem = safety::validateLabel(label);
+    if (!problem.empty()) return invalid(problem);
+  }
   return guarded(path_, [&] {
     sqlite3* db = connection_->db.get();
     Transaction transaction(db, Transaction::Kind::kRead);
@@ -369,6 +379,10 @@ Outcome SafetyCostDatabase::trials(const std::string& label, std::vector<Trial>*
 Outcome SafetyCostDatabase::reset(bool confirm, const std::string& label, ResetReport* report) {
   if (report == nullptr) return invalid("no output report given");
   *report = ResetReport{};
+  if (!label.empty()) {
+    const std::string problem = safety::validateLabel(label);
+    if (!problem.empty()) return invalid(problem + "; nothing deleted");
+  }
   if (!confirm) {
     return Outcome::error(OutcomeCode::kConfirmationRequired, "reset needs confirm = true; nothing deleted");
   }
@@ -407,7 +421,8 @@ Outcome SafetyCostDatabase::reset(bool confirm, const std::string& label, ResetR
 Outcome SafetyCostDatabase::exportYaml(const std::string& path, bool overwrite, TransferReport* report) const {
   if (report == nullptr) return invalid("no output report given");
   *report = TransferReport{};
-  if (path.empty()) return invalid("export path is empty");
+  const std::string path_problem = detail::validatePath(path);
+  if (!path_problem.empty()) return invalid("export " + path_problem);
   detail::DatabaseDump dump;
   const Outcome read = guarded(path_, [&] {
     sqlite3* db = connection_->db.get();
@@ -427,7 +442,8 @@ Outcome SafetyCostDatabase::exportYaml(const std::string& path, bool overwrite, 
 Outcome SafetyCostDatabase::importYaml(const std::string& path, TransferReport* report) {
   if (report == nullptr) return invalid("no output report given");
   *report = TransferReport{};
-  if (path.empty()) return invalid("import path is empty");
+  const std::string path_problem = detail::validatePath(path);
+  if (!path_problem.empty()) return invalid("import " + path_problem);
   std::string text;
   const Outcome read = detail::readTextFile(path, &text);
   if (!read) return read;

@@ -1,6 +1,6 @@
 #include "text_file.hpp"
 
-#include "safe_locomotion/common/text_file.hpp"
+#include "file_permissions.hpp"
 
 #include <fcntl.h>
 #include <sys/stat.h>
@@ -10,7 +10,6 @@
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
-#include <optional>
 #include <system_error>
 #include <utility>
 #include <vector>
@@ -47,19 +46,40 @@ void syncDirectory(const fs::path& directory) {
 
 }  // namespace
 
+std::string validatePath(const std::string& path) {
+  if (path.empty()) return "path is empty";
+  if (path.size() > kMaxPathBytes) {
+    return "path is " + std::to_string(path.size()) + " bytes long, more than " + std::to_string(kMaxPathBytes);
+  }
+  if (path.find('\0') != std::string::npos) return "path contains a NUL byte";
+  return {};
+}
+
 Outcome writeTextFile(const std::string& path, const std::string& text, bool overwrite, bool* exists) {
   if (exists != nullptr) *exists = false;
-  if (path.empty()) return Outcome::error(OutcomeCode::kInvalidArgument, "file path is empty");
+  const std::string problem = validatePath(path);
+  if (!problem.empty()) return Outcome::error(OutcomeCode::kInvalidArgument, "file " + problem);
   const fs::path target(path);
   const fs::path directory = target.has_parent_path() ? target.parent_path() : fs::path(".");
   std::error_code error;
   if (!fs::is_directory(directory, error)) {
     return storageError(path, "directory '" + directory.string() + "' does not exist");
   }
-  if (fs::is_directory(target, error)) return storageError(path, "is a directory");
-  if (!overwrite && fs::exists(target, error)) {
-    if (exists != nullptr) *exists = true;
-    return storageError(path, "exists and overwrite was not requested; left untouched");
+  const fs::file_status status = fs::status(target, error);  // a symbolic link is judged by its target
+  if (fs::exists(status)) {
+    // rename() would replace a device node (/dev/null) or an empty directory: only regular files are replaced.
+    if (!fs::is_regular_file(status)) {
+      if (exists != nullptr) *exists = true;
+      return storageError(path, fs::is_directory(status) ? "is a directory" : "is not a regular file; left untouched");
+    }
+    if (!overwrite) {
+      if (exists != nullptr) *exists = true;
+      return storageError(path, "exists and overwrite was not requested; left untouched");
+    }
+    if (!writableByModeBits(target)) return storageError(path, "is read-only; left untouched");
+  }
+  if (!writableByModeBits(directory)) {
+    return storageError(path, "directory '" + directory.string() + "' is read-only; nothing written");
   }
   std::string temporary_name = path + ".tmp-XXXXXX";
   std::vector<char> name_buffer(temporary_name.begin(), temporary_name.end());
@@ -95,12 +115,38 @@ Outcome writeTextFile(const std::string& path, const std::string& text, bool ove
 }
 
 Outcome readTextFile(const std::string& path, std::string* text) {
+  const std::string problem = validatePath(path);
+  if (!problem.empty()) return Outcome::error(OutcomeCode::kInvalidArgument, "file " + problem);
   std::error_code error;
-  if (!fs::exists(path, error)) return Outcome::error(OutcomeCode::kNotFound, "file '" + path + "' does not exist");
-  if (!fs::is_regular_file(path, error)) return storageError(path, "is not a regular file");
-  std::optional<std::string> content = readWholeFile(path);
-  if (!content) return storageError(path, "cannot be opened or read");
-  *text = std::move(*content);
+  const fs::file_status status = fs::status(path, error);
+  if (!fs::exists(status)) return Outcome::error(OutcomeCode::kNotFound, "file '" + path + "' does not exist");
+  if (!fs::is_regular_file(status)) return storageError(path, "is not a regular file");
+  // O_NONBLOCK: a file swapped for a FIFO, or a kernel file that waits for data, fails instead of hanging.
+  const int fd = ::open(path.c_str(), O_RDONLY | O_NONBLOCK | O_NOCTTY | O_CLOEXEC);
+  if (fd < 0) return storageError(path, "cannot be opened: " + systemError());
+  const auto fail = [&](Outcome outcome) {
+    ::close(fd);
+    return outcome;
+  };
+  struct stat info {};
+  if (::fstat(fd, &info) != 0 || !S_ISREG(info.st_mode)) return fail(storageError(path, "is not a regular file"));
+  const auto too_large = [&] {
+    return Outcome::error(OutcomeCode::kInvalidArgument, "file '" + path + "' is larger than " +
+                                                             std::to_string(kMaxReadBytes >> 20) + " MiB");
+  };
+  if (static_cast<std::uintmax_t>(info.st_size) > kMaxReadBytes) return fail(too_large());
+  std::string content;
+  std::vector<char> buffer(1 << 16);
+  for (;;) {
+    const ssize_t n = ::read(fd, buffer.data(), buffer.size());
+    if (n < 0 && errno == EINTR) continue;
+    if (n < 0) return fail(storageError(path, "cannot be read: " + systemError()));
+    if (n == 0) break;
+    content.append(buffer.data(), static_cast<std::size_t>(n));
+    if (content.size() > kMaxReadBytes) return fail(too_large());  // grew while being read
+  }
+  ::close(fd);
+  *text = std::move(content);
   return Outcome::ok();
 }
 

@@ -379,6 +379,15 @@ TEST(SafetyCostDatabase, RejectsBadTrialsAndStoresNothing) {
       {"NaN quaternion", [](Trial& t) { t.foothold.orientation = Eigen::Quaterniond(kNan, 0, 0, 0); }},
       {"NaN position", [](Trial& t) { t.foothold.position.x() = kNan; }},
       {"negative stamp", [](Trial& t) { t.stamp = -1.0; }},
+      // Hostile values that used to get through: c_s = inf stored and published, an exception
+      // instead of a status, a raw SQL error, an embedded NUL stored.
+      {"denormal dF over 1 m", [](Trial& t) { t.delta_force = 1e-320; t.delta_position = 1.0; }},
+      {"1e308 N over 1e-308 m", [](Trial& t) { t.delta_force = 1e308; t.delta_position = 1e-308; }},
+      {"label starting with NUL", [](Trial& t) { t.label = std::string("\0sponge", 7); }},
+      {"label with an embedded NUL", [](Trial& t) { t.label = std::string("spo\0nge", 7); }},
+      {"label of 10^5 bytes", [](Trial& t) { t.label = std::string(100000, 'x'); }},
+      {"position 1e300 m", [](Trial& t) { t.foothold.position.z() = 1e300; }},
+      {"frame with a NUL", [](Trial& t) { t.foothold.frame_id = std::string("map\0odom", 8); }},
   };
   for (const auto& c : cases) {
     Trial trial = press("sponge", 18.1, 2.24e-3);
@@ -400,6 +409,14 @@ TEST(SafetyCostDatabase, RejectsBadTrialsAndStoresNothing) {
       {"negative manual stiffness", [&] { return database->setStiffness("sponge", -5.0); }},
       {"zero manual stiffness", [&] { return database->setStiffness("sponge", 0.0); }},
       {"manual stiffness, empty label", [&] { return database->setStiffness("", 1e4); }},
+      {"manual cost 1e300", [&] { return database->setCost("sponge", 1e300); }},
+      {"manual cost, label starting with NUL", [&] { return database->setCost(std::string("\0a", 2), 1.0); }},
+      {"manual stiffness 1e300", [&] { return database->setStiffness("sponge", 1e300); }},
+      {"manual stiffness denormal", [&] { return database->setStiffness("sponge", 1e-320); }},
+      {"get, label starting with NUL", [&] { MaterialEntry e; return database->get(std::string("\0sponge", 7), &e); }},
+      {"trials, label with a NUL", [&] { std::vector<Trial> t; return database->trials(std::string("sponge\0", 7), &t); }},
+      {"reset, label starting with NUL", [&] { ResetReport r; return database->reset(true, std::string("\0sponge", 7), &r); }},
+      {"reset, label of 10^5 bytes", [&] { ResetReport r; return database->reset(true, std::string(100000, 's'), &r); }},
   };
   for (const auto& s : setters) {
     const Outcome outcome = s.call();
@@ -551,6 +568,9 @@ TEST(SafetyCostDatabase, ReadOnlyFileAndDirectoryReadButRefuseWrites) {
     auto database = openOrFail(path);
     ASSERT_TRUE(database) << what;
     expectSameEntries(listOf(*database), before);
+    // An immutable snapshot: nothing is created beside the file, not even by root.
+    EXPECT_FALSE(fs::exists(path + "-wal")) << what;
+    EXPECT_FALSE(fs::exists(path + "-shm")) << what;
     MaterialEntry entry;
     EXPECT_TRUE(database->get("sponge", &entry).isOk()) << what;
     EXPECT_TRUE(entry.known) << what;
@@ -568,6 +588,8 @@ TEST(SafetyCostDatabase, ReadOnlyFileAndDirectoryReadButRefuseWrites) {
     database.reset();
     EXPECT_EQ(bytesOf(path), bytes) << what;
     EXPECT_TRUE(backupsIn(dir.path()).empty()) << what;
+    EXPECT_FALSE(fs::exists(path + "-wal")) << what;
+    EXPECT_FALSE(fs::exists(path + "-shm")) << what;
   }
 }
 
@@ -703,6 +725,93 @@ TEST(SafetyCostDatabase, ExportKeepsAnExistingFileUnlessOverwriting) {
   ASSERT_TRUE(replaced.isOk()) << replaced.message;
   EXPECT_NE(bytesOf(path).find("metal_frame"), std::string::npos);
   EXPECT_EQ(database->exportYaml(dir.file("no_such_dir/x.yaml"), false, &report).code, OutcomeCode::kStorageError);
+}
+
+namespace {
+
+fs::perms permissionsOf(const std::string& path) { return fs::status(path).permissions(); }
+
+std::size_t entriesIn(const fs::path& directory) {
+  return static_cast<std::size_t>(std::distance(fs::directory_iterator(directory), fs::directory_iterator()));
+}
+
+}  // namespace
+
+TEST(SafetyCostDatabase, ExportHonoursModeBitsWhoeverRunsIt) {
+  // The test runs as root in CI containers: root could write these, the export must not.
+  TempDir dir;
+  auto database = openOrFail(dir.file("costs.db"));
+  ASSERT_TRUE(database);
+  populate(*database);
+  TransferReport report;
+
+  const std::string read_only = dir.file("read_only.yaml");
+  writeText(read_only, "precious\n");
+  ASSERT_EQ(chmod(read_only.c_str(), 0444), 0);
+  const Outcome refused = database->exportYaml(read_only, true, &report);
+  EXPECT_EQ(refused.code, OutcomeCode::kStorageError) << refused.message;
+  EXPECT_NE(refused.message.find("read-only"), std::string::npos) << refused.message;
+  EXPECT_EQ(bytesOf(read_only), "precious\n");
+  EXPECT_EQ(permissionsOf(read_only) & fs::perms::all, fs::perms(0444));
+
+  const fs::path locked = dir.path() / "locked";
+  fs::create_directory(locked);
+  ASSERT_EQ(chmod(locked.c_str(), 0555), 0);
+  const Outcome into_locked = database->exportYaml((locked / "export.yaml").string(), false, &report);
+  EXPECT_EQ(into_locked.code, OutcomeCode::kStorageError) << into_locked.message;
+  EXPECT_EQ(entriesIn(locked), 0u) << "not even a temporary file";
+  chmod(locked.c_str(), 0755);
+}
+
+TEST(SafetyCostDatabase, ExportAndImportRefuseSpecialFilesAndBadPaths) {
+  TempDir dir;
+  auto database = openOrFail(dir.file("costs.db"));
+  ASSERT_TRUE(database);
+  populate(*database);
+  const auto before = listOf(*database);
+  TransferReport report;
+
+  // rename() over /dev/null would replace the device node itself.
+  for (const bool overwrite : {false, true}) {
+    const Outcome dev_null = database->exportYaml("/dev/null", overwrite, &report);
+    EXPECT_EQ(dev_null.code, OutcomeCode::kStorageError) << dev_null.message;
+    EXPECT_TRUE(fs::is_character_file("/dev/null"));
+    const Outcome directory = database->exportYaml(dir.path().string(), overwrite, &report);
+    EXPECT_EQ(directory.code, OutcomeCode::kStorageError) << directory.message;
+  }
+  EXPECT_TRUE(fs::is_character_file("/dev/null"));
+  const std::string truncated = dir.file("export");
+  const Outcome with_nul = database->exportYaml(truncated + std::string("\0.yaml", 6), true, &report);
+  EXPECT_EQ(with_nul.code, OutcomeCode::kInvalidArgument) << with_nul.message;
+  EXPECT_FALSE(fs::exists(truncated)) << "the name up to the NUL must not be written";
+  EXPECT_EQ(database->exportYaml(std::string(5000, 'a'), true, &report).code, OutcomeCode::kInvalidArgument);
+
+  const std::string fifo = dir.file("pipe.yaml");
+  ASSERT_EQ(mkfifo(fifo.c_str(), 0644), 0);
+  const std::string large = dir.file("large.yaml");
+  {
+    std::ofstream file(large);
+  }
+  fs::resize_file(large, (64u << 20) + 1);  // sparse: no 64 MiB written
+  const struct {
+    const char* name;
+    std::string path;
+    OutcomeCode expected;
+  } imports[] = {
+      {"/dev/null", "/dev/null", OutcomeCode::kStorageError},
+      {"/dev/zero", "/dev/zero", OutcomeCode::kStorageError},
+      {"a directory", dir.path().string(), OutcomeCode::kStorageError},
+      {"a FIFO without a writer (must not block)", fifo, OutcomeCode::kStorageError},
+      {"a file over 64 MiB", large, OutcomeCode::kInvalidArgument},
+      {"a path with a NUL", dir.file("costs.db") + std::string("\0x", 2), OutcomeCode::kInvalidArgument},
+      {"an empty path", "", OutcomeCode::kInvalidArgument},
+  };
+  for (const auto& c : imports) {
+    const Outcome outcome = database->importYaml(c.path, &report);
+    EXPECT_EQ(outcome.code, c.expected) << c.name << ": " << outcome.message;
+    EXPECT_FALSE(outcome.message.empty()) << c.name;
+  }
+  expectSameEntries(listOf(*database), before);
 }
 
 namespace {

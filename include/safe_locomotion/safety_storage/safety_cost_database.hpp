@@ -10,6 +10,10 @@
 //   safety_cost      = Eq. 6 of the combined stiffness with the current parameters, unless a manual
 //                      cost was set for the label (it then overrides until the label is reset).
 // A label with neither trials nor a manual cost is unknown (known = false), distinct from cost 0.
+//
+// Every argument is checked against its valid range (safety/trial_validation.hpp: labels, numbers;
+// paths: non-empty, <= 4096 bytes, no NUL) before anything is read or written; a refused request
+// returns kInvalidArgument and changes nothing. No call throws.
 #pragma once
 
 #include "safe_locomotion/safety/outcome.hpp"
@@ -61,8 +65,9 @@ class SafetyCostDatabase {
 
   /// Opens (creating if absent) the database at `path`. Never modifies or deletes a file that is not
   /// a safe_locomotion database. Errors (kStorageError unless said): parent directory missing, file
-  /// not a SQLite database or corrupt, schema newer than this build, invalid parameters
-  /// (kInvalidArgument). A read-only file opens; writes then fail with kStorageError.
+  /// not a SQLite database or corrupt, schema newer than this build, invalid parameters or path
+  /// (kInvalidArgument). A read-only file (or one in a read-only directory) opens without creating
+  /// anything beside it; writes then fail with kStorageError.
   static Outcome open(const std::string& path, const SafetyCostParameters& parameters,
                       std::unique_ptr<SafetyCostDatabase>* database);
 
@@ -71,14 +76,15 @@ class SafetyCostDatabase {
   SafetyCostDatabase& operator=(const SafetyCostDatabase&) = delete;
 
   /// Validates and stores a trial; fills its id, stamp, stiffness, safety_cost and source. Rejects
-  /// (kInvalidArgument, nothing stored) an empty label, non-finite or non-positive dF/dP, a given
-  /// stiffness that is non-finite, <= 0 or more than 2 % from dF/dP, a non-unit quaternion.
+  /// (kInvalidArgument, nothing stored) an invalid label, frame or source, dF, dP, dF/dP or a given
+  /// stiffness outside its range, a given stiffness more than 2 % from dF/dP, a position outside
+  /// +-1e6 m, a quaternion that is not unit (an all-zero one included).
   Outcome recordTrial(Trial* trial, MaterialEntry* updated = nullptr);
 
-  /// Manual safety cost for a label (>= 0, finite); overrides the trials until the label is reset.
+  /// Manual safety cost for a label (in [0, kMaxManualCost]); overrides the trials until the label is reset.
   Outcome setCost(const std::string& label, double safety_cost, MaterialEntry* updated = nullptr);
 
-  /// Manual stiffness (> 0, finite): stored as a trial with source "manual" (dF = k * 1 mm, dP = 1 mm).
+  /// Manual stiffness (in [kMinStiffness, kMaxStiffness] N/m): stored as a trial with source "manual" (dF = k * 1 mm, dP = 1 mm).
   Outcome setStiffness(const std::string& label, double stiffness, MaterialEntry* updated = nullptr);
 
   /// One material; an unknown (never stored) label gives kOk with known = false.
@@ -87,7 +93,7 @@ class SafetyCostDatabase {
   /// Every material, sorted by label.
   Outcome list(std::vector<MaterialEntry>* entries) const;
 
-  /// Stored trials, oldest first; `label` "" = all labels.
+  /// Stored trials, oldest first; `label` "" = all labels, else a valid label.
   Outcome trials(const std::string& label, std::vector<Trial>* trials) const;
 
   /// Deletes one label ("" = all) with its trials after writing a YAML backup next to the database
@@ -95,11 +101,13 @@ class SafetyCostDatabase {
   Outcome reset(bool confirm, const std::string& label, ResetReport* report);
 
   /// Writes every material and trial to a YAML file (docs/safety_cost_database.md describes it).
-  /// An existing file is kept unless `overwrite`.
+  /// An existing file is kept unless `overwrite`; only a regular file whose mode bits allow writing,
+  /// in a directory whose mode bits allow writing, is ever replaced (root included).
   Outcome exportYaml(const std::string& path, bool overwrite, TransferReport* report) const;
 
   /// Merges a YAML export: trials not already present (same label, stamp, dF, dP) are added, manual
-  /// costs are taken when the label has none. All or nothing: a bad file changes nothing.
+  /// costs are taken when the label has none. All or nothing: a bad file changes nothing. Only a
+  /// regular file of at most 64 MiB is read (a directory, /dev/null or a FIFO is kStorageError).
   Outcome importYaml(const std::string& path, TransferReport* report);
 
   /// PRAGMA integrity_check; kOk with message "ok", else kStorageError with SQLite's answer.
