@@ -1,8 +1,9 @@
-# Stiffness (Eq. 5), safety cost (Eq. 6), robust statistics and trial validation: ROS-free, no SQLite.
+# Stiffness (Eq. 5), safety cost (Eq. 6), robust statistics, trial and text validation: ROS-free, no SQLite.
 add_library(${PROJECT_NAME}_safety
   src/safety/robust_statistics.cpp
   src/safety/safety_cost.cpp
   src/safety/stiffness_estimator.cpp
+  src/safety/text_check.cpp
   src/safety/trial_validation.cpp
 )
 target_include_directories(${PROJECT_NAME}_safety PUBLIC ${CORE_INCLUDE_DIRS})
@@ -16,6 +17,8 @@ if(CATKIN_ENABLE_TESTING)
   target_link_libraries(test_robust_statistics ${PROJECT_NAME}_safety)
   catkin_add_gtest(test_trial_validation test/safety/test_trial_validation.cpp)
   target_link_libraries(test_trial_validation ${PROJECT_NAME}_safety)
+  catkin_add_gtest(test_text_check test/safety/test_text_check.cpp)
+  target_link_libraries(test_text_check ${PROJECT_NAME}_safety)
 endif()
 
 install(TARGETS ${PROJECT_NAME}_safety

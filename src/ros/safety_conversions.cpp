@@ -1,5 +1,7 @@
 #include "safe_locomotion/ros/safety_conversions.hpp"
 
+#include "safe_locomotion/safety/text_check.hpp"
+
 #include <ros/time.h>
 #include <tf2_eigen/tf2_eigen.h>
 
@@ -21,7 +23,7 @@ safe_locomotion::Status toMsg(const safety::Outcome& outcome) {
     case safety::OutcomeCode::kStorageError: status.code = Status::STORAGE_ERROR; break;
     case safety::OutcomeCode::kConfirmationRequired: status.code = Status::CONFIRMATION_REQUIRED; break;
   }
-  status.message = outcome.message;
+  status.message = safety::printableText(outcome.message);  // a request may have held any bytes
   return status;
 }
 

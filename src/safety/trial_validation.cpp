@@ -1,7 +1,8 @@
 #include "safe_locomotion/safety/trial_validation.hpp"
 
+#include "safe_locomotion/safety/text_check.hpp"
+
 #include <cmath>
-#include <cstdint>
 #include <sstream>
 
 namespace safe_locomotion::safety {
@@ -23,49 +24,6 @@ std::string range(double low, double high, const char* unit) {
 
 std::string outOfRange(const char* field, double value, double low, double high, const char* unit) {
   return std::string(field) + " must be in " + range(low, high, unit) + ", got " + number(value);
-}
-
-// Length of the UTF-8 sequence starting with `lead` (0: not a valid lead byte).
-int sequenceLength(unsigned char lead) {
-  if (lead < 0x80) return 1;
-  if (lead >= 0xC2 && lead <= 0xDF) return 2;
-  if (lead >= 0xE0 && lead <= 0xEF) return 3;
-  if (lead >= 0xF0 && lead <= 0xF4) return 4;
-  return 0;
-}
-
-// Decodes one sequence of `length` bytes at `bytes` (continuation bytes already checked).
-std::uint32_t codePoint(const unsigned char* bytes, int length) {
-  if (length == 1) return bytes[0];
-  std::uint32_t value = bytes[0] & (0x7F >> length);
-  for (int i = 1; i < length; ++i) value = (value << 6) | (bytes[i] & 0x3F);
-  return value;
-}
-
-// Empty when `text` is well-formed UTF-8 (shortest forms, no surrogates) without control characters.
-std::string textProblem(const std::string& text) {
-  const auto* bytes = reinterpret_cast<const unsigned char*>(text.data());
-  const std::size_t size = text.size();
-  for (std::size_t i = 0; i < size;) {
-    const int length = sequenceLength(bytes[i]);
-    if (length == 0 || i + static_cast<std::size_t>(length) > size) {
-      return "is not valid UTF-8 (byte " + std::to_string(i) + ")";
-    }
-    for (int k = 1; k < length; ++k) {
-      if ((bytes[i + k] & 0xC0) != 0x80) return "is not valid UTF-8 (byte " + std::to_string(i + k) + ")";
-    }
-    const std::uint32_t point = codePoint(bytes + i, length);
-    const bool overlong = (length == 3 && point < 0x800) || (length == 4 && point < 0x10000);
-    if (overlong || (point >= 0xD800 && point <= 0xDFFF) || point > 0x10FFFF) {
-      return "is not valid UTF-8 (byte " + std::to_string(i) + ")";
-    }
-    if (point < 0x20 || point == 0x7F) {
-      return "must not contain control characters (character " + std::to_string(point) + " at byte " +
-             std::to_string(i) + ")";
-    }
-    i += static_cast<std::size_t>(length);
-  }
-  return {};
 }
 
 std::string validatePose(const StampedPose& pose) {
