@@ -13,6 +13,7 @@ if(CATKIN_ENABLE_TESTING)
   add_rostest(test/ros/safety_cost_db.test)
   add_rostest(test/ros/safety_cost_db_durability.test)
   add_rostest(test/ros/safety_cost_db_bad_file.test)
+  add_rostest(test/ros/safety_cost_db_fuzz.test)
 endif()
 
 install(TARGETS ${PROJECT_NAME}_safety_ros safety_cost_db
