@@ -1,6 +1,7 @@
 #include "safe_locomotion/ros/safety_cost_db_ros.hpp"
 
 #include "safe_locomotion/ros/safety_conversions.hpp"
+#include "safe_locomotion/safety/text_check.hpp"
 
 #include <safe_locomotion/MaterialCostArray.h>
 
@@ -40,7 +41,7 @@ void answer(Status* status, Body&& body) {
     body();
   } catch (const std::exception& error) {
     status->code = Status::INTERNAL_ERROR;
-    status->message = std::string("internal error, nothing changed: ") + error.what();
+    status->message = safety::printableText(std::string("internal error (please report it): ") + error.what());
   }
 }
 

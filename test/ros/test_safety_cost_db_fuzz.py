@@ -5,10 +5,10 @@ After every call: the node is alive and answering, a refused request left the st
 stored trials and the latched table topic as they were, and the call took no longer than the
 documented limit (docs/safety_cost_database.md, "Time limit": 1 s).
 
-With the private parameter ~random_calls > 0 (scripts/soak --db-fuzz) the table is followed by that
-many requests drawn at random (seed ~seed) from the same hostile and valid values; their status is
-not known in advance, so each is held to the invariants: a documented code, a message when refused,
-nothing changed when refused, within the limit, node alive.
+Then ~random_calls requests (25 in scripts/test, thousands in scripts/soak --db-fuzz) are drawn at
+random (seed ~seed) from the same hostile and valid values; their status is not known in advance,
+so each is held to the invariants: a documented code, a message when refused, nothing changed when
+refused, within the limit, node alive.
 """
 import collections
 import math
@@ -362,9 +362,8 @@ class TestSafetyCostDbFuzz(unittest.TestCase):
         self.assertEqual(os.listdir(os.path.join(self.scratch, 'readonly_dir')), [])
 
     def test_randomised_requests(self):
-        calls = rospy.get_param('~random_calls', 0)
-        if calls <= 0:
-            return  # the soak option (scripts/soak --db-fuzz); the table above always runs
+        calls = rospy.get_param('~random_calls', 25)
+        self.assertGreater(calls, 0, '~random_calls must be > 0')
         generator = random.Random(rospy.get_param('~seed', 1))
         self.seed()
         numbers = HOSTILE_NUMBERS + [0.0, 1e-3, 1e-6, 1.0, 18.1, 2.24e-3, 8.08e3, 1e6, 1e9, 1.5e9]
@@ -408,7 +407,7 @@ class TestSafetyCostDbFuzz(unittest.TestCase):
             name = 'random call %d (%s)' % (i, service)
             effect = READ if service in ('get', 'list', 'export') else WRITE
             codes[self.check(service, fields, None, effect, name).status.code] += 1
-        rospy.loginfo('fuzz soak: %d random calls (seed %d) in %.1f s, slowest call %.3f s (%s); codes %s', calls,
+        rospy.loginfo('fuzz random: %d random calls (seed %d) in %.1f s, slowest call %.3f s (%s); codes %s', calls,
                       rospy.get_param('~seed', 1), time.monotonic() - started, self.slowest[0], self.slowest[1],
                       dict(sorted(codes.items())))
 
