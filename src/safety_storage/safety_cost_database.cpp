@@ -3,18 +3,17 @@
 #include "database_file.hpp"
 #include "database_yaml.hpp"
 #include "safe_locomotion/safety/robust_statistics.hpp"
+#include "safe_locomotion/safety/trial_validation.hpp"
 #include "sqlite_statement.hpp"
 #include "text_file.hpp"
-#include "safe_locomotion/safety/trial_validation.hpp"
 
 #include <chrono>
-#include <cmath>
 #include <ctime>
 #include <exception>
-#include <stdexcept>
 #include <map>
 #include <optional>
 #include <set>
+#include <stdexcept>
 #include <string>
 #include <tuple>
 #include <utility>
