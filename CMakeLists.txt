@@ -76,6 +76,7 @@ catkin_package(
     ${PROJECT_NAME}_robot
     ${PROJECT_NAME}_scenario
     ${PROJECT_NAME}_safety
+    ${PROJECT_NAME}_safety_storage
     ${PROJECT_NAME}_terrain
     ${PROJECT_NAME}_planner
     ${PROJECT_NAME}_control
@@ -93,6 +94,7 @@ include(cmake/common.cmake)
 include(cmake/robot.cmake)
 include(cmake/scenario.cmake)
 include(cmake/safety.cmake)
+include(cmake/safety_storage.cmake)
 include(cmake/terrain.cmake)
 include(cmake/planner.cmake)
 include(cmake/control.cmake)

@@ -1,5 +1,7 @@
 #include "safe_locomotion/ros/safety_conversions.hpp"
 
+#include "safe_locomotion/safety/text_check.hpp"
+
 #include <ros/time.h>
 #include <tf2_eigen/tf2_eigen.h>
 
@@ -21,11 +23,11 @@ safe_locomotion::Status toMsg(const safety::Outcome& outcome) {
     case safety::OutcomeCode::kStorageError: status.code = Status::STORAGE_ERROR; break;
     case safety::OutcomeCode::kConfirmationRequired: status.code = Status::CONFIRMATION_REQUIRED; break;
   }
-  status.message = outcome.message;
+  status.message = safety::printableText(outcome.message);  // a request may have held any bytes
   return status;
 }
 
-safe_locomotion::MaterialCost toMsg(const safety::MaterialEntry& entry) {
+safe_locomotion::MaterialCost toMsg(const safety_storage::MaterialEntry& entry) {
   safe_locomotion::MaterialCost message;
   message.label = entry.label;
   message.known = entry.known;
@@ -56,7 +58,7 @@ safe_locomotion::AscertainmentTrial toMsg(const safety::Trial& trial) {
   return message;
 }
 
-safe_locomotion::MaterialCostArray toMsg(const std::vector<safety::MaterialEntry>& entries,
+safe_locomotion::MaterialCostArray toMsg(const std::vector<safety_storage::MaterialEntry>& entries,
                                          const safety::SafetyCostParameters& parameters) {
   safe_locomotion::MaterialCostArray message;
   message.header.stamp = ros::Time::now();
@@ -73,9 +75,8 @@ safety::Trial trialFromMsg(const safe_locomotion::AscertainmentTrial& message) {
   trial.foothold.frame_id = message.foothold.header.frame_id;
   const auto& q = message.foothold.pose.orientation;
   tf2::fromMsg(message.foothold.pose.position, trial.foothold.position);
-  // An all-zero quaternion (an unset message field) means "no orientation given": identity.
-  const bool unset = q.x == 0.0 && q.y == 0.0 && q.z == 0.0 && q.w == 0.0;
-  trial.foothold.orientation = unset ? Eigen::Quaterniond::Identity() : Eigen::Quaterniond(q.w, q.x, q.y, q.z);
+  // Passed on as given, an all-zero (unset) quaternion included: the core refuses what is not unit.
+  trial.foothold.orientation = Eigen::Quaterniond(q.w, q.x, q.y, q.z);
   trial.delta_force = message.delta_force;
   trial.delta_position = message.delta_position;
   trial.stiffness = message.stiffness;

@@ -1,21 +1,24 @@
-#include "safe_locomotion/safety/safety_cost_database.hpp"
+#include "safe_locomotion/safety_storage/safety_cost_database.hpp"
 
 #include "database_file.hpp"
 #include "database_yaml.hpp"
 #include "safe_locomotion/safety/robust_statistics.hpp"
+#include "safe_locomotion/safety/trial_validation.hpp"
 #include "sqlite_statement.hpp"
 #include "text_file.hpp"
-#include "trial_validation.hpp"
 
 #include <chrono>
-#include <cmath>
 #include <ctime>
 #include <exception>
 #include <map>
 #include <optional>
+#include <set>
+#include <stdexcept>
+#include <string>
+#include <tuple>
 #include <utility>
 
-namespace safe_locomotion::safety {
+namespace safe_locomotion::safety_storage {
 
 struct SafetyCostDatabase::Connection {
   detail::SqliteHandle db;
@@ -124,11 +127,11 @@ MaterialEntry combine(const MaterialRow& row, const std::vector<double>& stiffne
   entry.first_update = row.first_update;
   entry.last_update = row.last_update;
   if (!stiffnesses.empty()) {
-    entry.stiffness = median(stiffnesses);
-    entry.stiffness_spread = robustSpread(stiffnesses);
+    entry.stiffness = safety::median(stiffnesses);
+    entry.stiffness_spread = safety::robustSpread(stiffnesses);
   }
   entry.manual = row.manual_cost.has_value();
-  entry.safety_cost = entry.manual ? *row.manual_cost : safetyCost(entry.stiffness, parameters);
+  entry.safety_cost = entry.manual ? *row.manual_cost : safety::safetyCost(entry.stiffness, parameters);
   return entry;
 }
 
@@ -183,10 +186,15 @@ void touchMaterial(sqlite3* db, const std::string& label, double first, double l
   upsert.run();
 }
 
-std::int64_t insertTrial(sqlite3* db, const Trial& trial) {
+// One prepared INSERT, reused for every trial of an import.
+Statement trialInsert(sqlite3* db) {
   const std::string sql = std::string("INSERT INTO trials (") + kTrialColumns +
                           ") VALUES (NULL, ?1, ?2, ?3, ?4, ?5, ?6, ?7, ?8, ?9, ?10, ?11, ?12, ?13, ?14, ?15)";
-  Statement insert(db, sql.c_str());
+  return Statement(db, sql.c_str());
+}
+
+std::int64_t insertTrial(sqlite3* db, Statement& insert, const Trial& trial) {
+  insert.reset();
   const auto& p = trial.foothold.position;
   const auto& q = trial.foothold.orientation;
   insert.bind(1, trial.stamp).bind(2, trial.label).bind(3, trial.foothold.frame_id);
@@ -198,12 +206,22 @@ std::int64_t insertTrial(sqlite3* db, const Trial& trial) {
   return sqlite3_last_insert_rowid(db);
 }
 
-bool trialPresent(sqlite3* db, const Trial& trial) {
-  Statement query(db,
-                  "SELECT 1 FROM trials WHERE label = ?1 AND stamp = ?2 AND delta_force = ?3 "
-                  "AND delta_position = ?4 LIMIT 1");
-  query.bind(1, trial.label).bind(2, trial.stamp).bind(3, trial.delta_force).bind(4, trial.delta_position);
-  return query.step();
+// What makes two trials the same on import: label, stamp, dF and dP, compared exactly.
+using TrialKey = std::tuple<std::string, double, double, double>;
+
+TrialKey keyOf(const Trial& trial) {
+  return {trial.label, trial.stamp, trial.delta_force, trial.delta_position};
+}
+
+// The keys of every stored trial, read once: one lookup per imported trial instead of a scan of
+// its label's trials (importing 10^4 trials that are all present: 3.3 s -> 1.1 s, most of it YAML).
+std::set<TrialKey> storedTrialKeys(sqlite3* db) {
+  Statement query(db, "SELECT label, stamp, delta_force, delta_position FROM trials");
+  std::set<TrialKey> keys;
+  while (query.step()) {
+    keys.emplace(query.columnText(0), query.columnDouble(1), query.columnDouble(2), query.columnDouble(3));
+  }
+  return keys;
 }
 
 std::string utcStamp(double seconds) {
@@ -244,9 +262,10 @@ Outcome SafetyCostDatabase::open(const std::string& path, const SafetyCostParame
                                  std::unique_ptr<SafetyCostDatabase>* database) {
   if (database == nullptr) return invalid("no output database given");
   database->reset();
-  const std::string problem = validate(parameters);
+  const std::string problem = safety::validate(parameters);
   if (!problem.empty()) return invalid(problem);
-  if (path.empty()) return invalid("database path is empty");
+  const std::string path_problem = detail::validatePath(path);
+  if (!path_problem.empty()) return invalid("database " + path_problem);
   try {
     detail::OpenedDatabase opened = detail::openDatabaseFile(path);
     auto connection = std::make_unique<Connection>();
@@ -261,13 +280,17 @@ Outcome SafetyCostDatabase::open(const std::string& path, const SafetyCostParame
 
 Outcome SafetyCostDatabase::recordTrial(Trial* trial, MaterialEntry* updated) {
   if (trial == nullptr) return invalid("no trial given");
-  const std::string problem = detail::validateNewTrial(*trial);
+  const std::string problem = safety::validateNewTrial(*trial);
   if (!problem.empty()) return invalid("trial rejected, nothing stored: " + problem);
   Trial stored = *trial;
   if (stored.stamp == 0.0) stored.stamp = now();
   if (stored.stiffness == 0.0) stored.stiffness = stored.delta_force / stored.delta_position;  // Eq. 5
   if (stored.source.empty()) stored.source = "ascertainment";
-  stored.safety_cost = safetyCost(stored.stiffness, parameters_);  // Eq. 6, parameters at record time
+  try {
+    stored.safety_cost = safety::safetyCost(stored.stiffness, parameters_);  // Eq. 6, parameters at record time
+  } catch (const std::invalid_argument& error) {  // not reached: the ranges keep Eq. 6 finite
+    return invalid(std::string("trial rejected, nothing stored: ") + error.what());
+  }
   if (connection_->read_only) {
     return Outcome::error(OutcomeCode::kStorageError, "database '" + path_ + "' is read-only; nothing stored");
   }
@@ -276,7 +299,8 @@ Outcome SafetyCostDatabase::recordTrial(Trial* trial, MaterialEntry* updated) {
     sqlite3* db = connection_->db.get();
     Transaction transaction(db, Transaction::Kind::kWrite);
     touchMaterial(db, stored.label, stored.stamp, stored.stamp);
-    stored.id = insertTrial(db, stored);
+    Statement insert = trialInsert(db);
+    stored.id = insertTrial(db, insert, stored);
     entry = readEntry(db, stored.label, parameters_);
     transaction.commit();
     return Outcome::ok();
@@ -288,8 +312,9 @@ Outcome SafetyCostDatabase::recordTrial(Trial* trial, MaterialEntry* updated) {
 }
 
 Outcome SafetyCostDatabase::setCost(const std::string& label, double safety_cost, MaterialEntry* updated) {
-  if (label.empty()) return invalid("label must not be empty");
-  const std::string problem = detail::validateManualCost(safety_cost);
+  const std::string label_problem = safety::validateLabel(label);
+  if (!label_problem.empty()) return invalid(label_problem + "; nothing stored");
+  const std::string problem = safety::validateManualCost(safety_cost);
   if (!problem.empty()) return invalid("manual " + problem + "; nothing stored");
   if (connection_->read_only) {
     return Outcome::error(OutcomeCode::kStorageError, "database '" + path_ + "' is read-only; nothing stored");
@@ -312,10 +337,8 @@ Outcome SafetyCostDatabase::setCost(const std::string& label, double safety_cost
 }
 
 Outcome SafetyCostDatabase::setStiffness(const std::string& label, double stiffness, MaterialEntry* updated) {
-  if (!std::isfinite(stiffness) || stiffness <= 0.0) {
-    return invalid("manual stiffness must be finite and > 0 [N/m], got " + std::to_string(stiffness) +
-                   "; nothing stored");
-  }
+  const std::string problem = safety::validateManualStiffness(stiffness);
+  if (!problem.empty()) return invalid(problem + "; nothing stored");
   constexpr double kManualPress = 1e-3;  // [m]: the manual trial reads as a 1 mm press
   Trial trial;
   trial.label = label;
@@ -328,7 +351,8 @@ Outcome SafetyCostDatabase::setStiffness(const std::string& label, double stiffn
 
 Outcome SafetyCostDatabase::get(const std::string& label, MaterialEntry* entry) const {
   if (entry == nullptr) return invalid("no output entry given");
-  if (label.empty()) return invalid("label must not be empty");
+  const std::string problem = safety::validateLabel(label);
+  if (!problem.empty()) return invalid(problem);
   return guarded(path_, [&] {
     sqlite3* db = connection_->db.get();
     Transaction transaction(db, Transaction::Kind::kRead);
@@ -357,6 +381,10 @@ Outcome SafetyCostDatabase::list(std::vector<MaterialEntry>* entries) const {
 
 Outcome SafetyCostDatabase::trials(const std::string& label, std::vector<Trial>* trials) const {
   if (trials == nullptr) return invalid("no output list given");
+  if (!label.empty()) {
+    const std::string problem = safety::validateLabel(label);
+    if (!problem.empty()) return invalid(problem);
+  }
   return guarded(path_, [&] {
     sqlite3* db = connection_->db.get();
     Transaction transaction(db, Transaction::Kind::kRead);
@@ -369,6 +397,10 @@ Outcome SafetyCostDatabase::trials(const std::string& label, std::vector<Trial>*
 Outcome SafetyCostDatabase::reset(bool confirm, const std::string& label, ResetReport* report) {
   if (report == nullptr) return invalid("no output report given");
   *report = ResetReport{};
+  if (!label.empty()) {
+    const std::string problem = safety::validateLabel(label);
+    if (!problem.empty()) return invalid(problem + "; nothing deleted");
+  }
   if (!confirm) {
     return Outcome::error(OutcomeCode::kConfirmationRequired, "reset needs confirm = true; nothing deleted");
   }
@@ -407,7 +439,8 @@ Outcome SafetyCostDatabase::reset(bool confirm, const std::string& label, ResetR
 Outcome SafetyCostDatabase::exportYaml(const std::string& path, bool overwrite, TransferReport* report) const {
   if (report == nullptr) return invalid("no output report given");
   *report = TransferReport{};
-  if (path.empty()) return invalid("export path is empty");
+  const std::string path_problem = detail::validatePath(path);
+  if (!path_problem.empty()) return invalid("export " + path_problem);
   detail::DatabaseDump dump;
   const Outcome read = guarded(path_, [&] {
     sqlite3* db = connection_->db.get();
@@ -427,7 +460,8 @@ Outcome SafetyCostDatabase::exportYaml(const std::string& path, bool overwrite, 
 Outcome SafetyCostDatabase::importYaml(const std::string& path, TransferReport* report) {
   if (report == nullptr) return invalid("no output report given");
   *report = TransferReport{};
-  if (path.empty()) return invalid("import path is empty");
+  const std::string path_problem = detail::validatePath(path);
+  if (!path_problem.empty()) return invalid("import " + path_problem);
   std::string text;
   const Outcome read = detail::readTextFile(path, &text);
   if (!read) return read;
@@ -441,6 +475,8 @@ Outcome SafetyCostDatabase::importYaml(const std::string& path, TransferReport* 
   const Outcome outcome = guarded(path_, [&] {
     sqlite3* db = connection_->db.get();
     Transaction transaction(db, Transaction::Kind::kWrite);
+    std::set<TrialKey> present = storedTrialKeys(db);
+    Statement insert = trialInsert(db);
     for (const detail::MaterialRecord& material : dump.materials) {
       touchMaterial(db, material.label, material.first_update, material.last_update);
       if (material.manual_cost) {
@@ -449,10 +485,10 @@ Outcome SafetyCostDatabase::importYaml(const std::string& path, TransferReport* 
         set.run();
       }
       for (const Trial& trial : material.trials) {
-        if (trialPresent(db, trial)) {
-          ++result.trials_skipped;
+        if (!present.insert(keyOf(trial)).second) {
+          ++result.trials_skipped;  // stored before, or earlier in this file
         } else {
-          insertTrial(db, trial);
+          insertTrial(db, insert, trial);
           ++result.trials_added;
         }
       }
@@ -477,4 +513,4 @@ Outcome SafetyCostDatabase::integrityCheck() const {
   });
 }
 
-}  // namespace safe_locomotion::safety
+}  // namespace safe_locomotion::safety_storage

@@ -1,4 +1,6 @@
 // The safety-cost database: per material label, what the robot measured. ROS-free, on SQLite.
+// The validation and the mathematics (Eq. 5, Eq. 6, the robust statistics) are the `safety` library's;
+// this library (`safety_storage`) adds the file, its schema and the YAML export.
 //
 // Storage: one SQLite file, WAL journal, synchronous=FULL, one transaction per write, a versioned
 // schema (PRAGMA user_version) migrated forward on open. Every trial is its own row and is never
@@ -8,40 +10,29 @@
 //   safety_cost      = Eq. 6 of the combined stiffness with the current parameters, unless a manual
 //                      cost was set for the label (it then overrides until the label is reset).
 // A label with neither trials nor a manual cost is unknown (known = false), distinct from cost 0.
+//
+// Every argument is checked against its valid range (safety/trial_validation.hpp: labels, numbers;
+// paths: non-empty, <= 4096 bytes, no NUL) before anything is read or written; a refused request
+// returns kInvalidArgument and changes nothing. No call throws.
 #pragma once
 
 #include "safe_locomotion/safety/outcome.hpp"
 #include "safe_locomotion/safety/safety_cost.hpp"
-
-#include <Eigen/Core>
-#include <Eigen/Geometry>
+#include "safe_locomotion/safety/trial.hpp"
 
 #include <cstdint>
 #include <memory>
 #include <string>
 #include <vector>
 
-namespace safe_locomotion::safety {
+namespace safe_locomotion::safety_storage {
 
-/// A pose with the name of its frame.
-struct StampedPose {
-  std::string frame_id;
-  Eigen::Vector3d position{Eigen::Vector3d::Zero()};                 ///< [m]
-  Eigen::Quaterniond orientation{Eigen::Quaterniond::Identity()};    ///< unit quaternion
-};
-
-/// One ascertainment trial as stored.
-struct Trial {
-  std::int64_t id{0};            ///< row id, assigned on record
-  double stamp{0.0};             ///< wall time [s since the Unix epoch]; 0 on record = now
-  std::string label;             ///< material label, non-empty
-  StampedPose foothold;          ///< where it was measured
-  double delta_force{0.0};       ///< dF_z [N], > 0
-  double delta_position{0.0};    ///< dP_z [m], > 0
-  double stiffness{0.0};         ///< k [N/m]; 0 on record = dF_z / dP_z (Eq. 5)
-  double safety_cost{0.0};       ///< c_s of this trial (Eq. 6 with the parameters at record time)
-  std::string source;            ///< "ascertainment", "manual", "import:<file>", ...; "" on record = "ascertainment"
-};
+// The storage speaks the safety core's types.
+using safety::Outcome;
+using safety::OutcomeCode;
+using safety::SafetyCostParameters;
+using safety::StampedPose;
+using safety::Trial;
 
 /// What the database knows about one material.
 struct MaterialEntry {
@@ -74,8 +65,9 @@ class SafetyCostDatabase {
 
   /// Opens (creating if absent) the database at `path`. Never modifies or deletes a file that is not
   /// a safe_locomotion database. Errors (kStorageError unless said): parent directory missing, file
-  /// not a SQLite database or corrupt, schema newer than this build, invalid parameters
-  /// (kInvalidArgument). A read-only file opens; writes then fail with kStorageError.
+  /// not a SQLite database or corrupt, schema newer than this build, invalid parameters or path
+  /// (kInvalidArgument). A read-only file (or one in a read-only directory) opens without creating
+  /// anything beside it; writes then fail with kStorageError.
   static Outcome open(const std::string& path, const SafetyCostParameters& parameters,
                       std::unique_ptr<SafetyCostDatabase>* database);
 
@@ -84,14 +76,15 @@ class SafetyCostDatabase {
   SafetyCostDatabase& operator=(const SafetyCostDatabase&) = delete;
 
   /// Validates and stores a trial; fills its id, stamp, stiffness, safety_cost and source. Rejects
-  /// (kInvalidArgument, nothing stored) an empty label, non-finite or non-positive dF/dP, a given
-  /// stiffness that is non-finite, <= 0 or more than 2 % from dF/dP, a non-unit quaternion.
+  /// (kInvalidArgument, nothing stored) an invalid label, frame or source, dF, dP, dF/dP or a given
+  /// stiffness outside its range, a given stiffness more than 2 % from dF/dP, a position outside
+  /// +-1e6 m, a quaternion that is not unit (an all-zero one included).
   Outcome recordTrial(Trial* trial, MaterialEntry* updated = nullptr);
 
-  /// Manual safety cost for a label (>= 0, finite); overrides the trials until the label is reset.
+  /// Manual safety cost for a label (in [0, kMaxManualCost]); overrides the trials until the label is reset.
   Outcome setCost(const std::string& label, double safety_cost, MaterialEntry* updated = nullptr);
 
-  /// Manual stiffness (> 0, finite): stored as a trial with source "manual" (dF = k * 1 mm, dP = 1 mm).
+  /// Manual stiffness (in [kMinStiffness, kMaxStiffness] N/m): stored as a trial with source "manual" (dF = k * 1 mm, dP = 1 mm).
   Outcome setStiffness(const std::string& label, double stiffness, MaterialEntry* updated = nullptr);
 
   /// One material; an unknown (never stored) label gives kOk with known = false.
@@ -100,7 +93,7 @@ class SafetyCostDatabase {
   /// Every material, sorted by label.
   Outcome list(std::vector<MaterialEntry>* entries) const;
 
-  /// Stored trials, oldest first; `label` "" = all labels.
+  /// Stored trials, oldest first; `label` "" = all labels, else a valid label.
   Outcome trials(const std::string& label, std::vector<Trial>* trials) const;
 
   /// Deletes one label ("" = all) with its trials after writing a YAML backup next to the database
@@ -108,11 +101,13 @@ class SafetyCostDatabase {
   Outcome reset(bool confirm, const std::string& label, ResetReport* report);
 
   /// Writes every material and trial to a YAML file (docs/safety_cost_database.md describes it).
-  /// An existing file is kept unless `overwrite`.
+  /// An existing file is kept unless `overwrite`; only a regular file whose mode bits allow writing,
+  /// in a directory whose mode bits allow writing, is ever replaced (root included).
   Outcome exportYaml(const std::string& path, bool overwrite, TransferReport* report) const;
 
   /// Merges a YAML export: trials not already present (same label, stamp, dF, dP) are added, manual
-  /// costs are taken when the label has none. All or nothing: a bad file changes nothing.
+  /// costs are taken when the label has none. All or nothing: a bad file changes nothing. Only a
+  /// regular file of at most 64 MiB is read (a directory, /dev/null or a FIFO is kStorageError).
   Outcome importYaml(const std::string& path, TransferReport* report);
 
   /// PRAGMA integrity_check; kOk with message "ok", else kStorageError with SQLite's answer.
@@ -130,4 +125,4 @@ class SafetyCostDatabase {
   std::unique_ptr<Connection> connection_;
 };
 
-}  // namespace safe_locomotion::safety
+}  // namespace safe_locomotion::safety_storage
