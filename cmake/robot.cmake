@@ -6,6 +6,7 @@ add_library(${PROJECT_NAME}_robot
   src/robot/robot_description.cpp
   src/robot/robot_hardware.cpp
   src/robot/robot_model.cpp
+  src/robot/step_envelope.cpp
 )
 target_include_directories(${PROJECT_NAME}_robot PUBLIC ${CORE_INCLUDE_DIRS})
 target_include_directories(${PROJECT_NAME}_robot SYSTEM PRIVATE ${urdfdom_INCLUDE_DIRS})
@@ -18,7 +19,8 @@ install(TARGETS ${PROJECT_NAME}_robot
 )
 
 if(CATKIN_ENABLE_TESTING)
-  # Reads urdf/chidori.urdf and config/chidori_robot.yaml, relative to the package root.
-  catkin_add_gtest(test_robot_description test/robot/test_robot_description.cpp WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+  # Read urdf/chidori.urdf, config/chidori_robot.yaml and config/chidori_footsteps.yaml.
+  catkin_add_gtest(test_robot_description test/robot/test_robot_description.cpp test/robot/test_step_envelope.cpp
+    WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
   target_link_libraries(test_robot_description ${PROJECT_NAME}_robot)
 endif()

@@ -12,6 +12,9 @@ if(CATKIN_ENABLE_TESTING)
     catkin_add_gtest(test_${name} test/walking/test_${name}.cpp WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
     target_link_libraries(test_${name} ${PROJECT_NAME}_test_support)
   endforeach()
+  # The planner's successor set, walked (the step envelope is what the robot walks).
+  catkin_add_gtest(test_walking_envelope test/walking/test_walking_envelope.cpp WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+  target_link_libraries(test_walking_envelope ${PROJECT_NAME}_test_support ${PROJECT_NAME}_planner)
 endif()
 
 # Benchmark (plain executable; run from the package root of a Release build): walking speed, sole

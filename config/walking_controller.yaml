@@ -57,8 +57,9 @@ balance:
 # extending a leg by its own measured load is a loop of gain one (the robot hops).
 # urdf/chidori.urdf with config/chidori_robot.yaml: 1 / (1/k_rubber + 1/k_leg) = 1 / 3.4e4 N/m.
 compliance:
-  leg_compliance: 2.94e-5   # sole sag per newton of normal load [m/N]; 0 switches the compensation off
-  robot_weight: 657.0       # M g: 67 kg [N]
+  # leg_compliance (sole sag per newton [m/N]) and robot_weight (M g [N]) are the robot's own: the
+  # controller host sets them from the robot description (config/chidori_robot.yaml: rubber and leg
+  # stiffness in series, 2.94e-5 m/N; urdf/chidori.urdf: 67 kg).
   filter_time: 0.02         # time constant of the low-pass on the planned load [s]
   # A loaded sole tilts on its rubber (rotational stiffness ~840 N m/rad, barely above m g z_c =
   # 460 N m/rad, so the body rocks slowly and far on it: every ZMP offset becomes a lean twice as
@@ -66,8 +67,12 @@ compliance:
   # waist (IMU orientation and gyro), which stiffens and damps that rocking. Tuned with
   # test_walking_flat (quickstep 50 iterations, before the landing feedback): 0/0 falls in the 4th step, 1.0/0.05 lands within
   # ~6 mm, 1.0/0.1 ~15 mm, 1.5/0.2 and more damping rock and fall.
-  sole_tilt_gain: 1.0       # ankle turn per radian of waist lean [-]; 0 switches it off
-  sole_tilt_damping: 0.05   # ankle turn per rad/s of waist lean rate (gyro) [s]
+  # Retuned on the state estimate with sole stiction (the envelope's extreme steps at 1.0 s per step,
+  # 12 steps each): 1.0 / 0.05 falls after 6-9 steps of 0.25 m; 1.5 / 0.1 walks 0.30 m strides but
+  # slips stepping down 0.10 m; 1.5 / 0.075 does both (0.30 m: 13.9 mm, 0.10 m block: 10.5 mm);
+  # 1.25 / 0.075, 2.0 / 0.05 and 1.5 / 0.1 with a 0.03 s filter fall at 0.30 m.
+  sole_tilt_gain: 1.5       # ankle turn per radian of waist lean [-]; 0 switches it off
+  sole_tilt_damping: 0.075  # ankle turn per rad/s of waist lean rate (gyro) [s]
   tilt_filter_time: 0.01    # low-pass on the commanded ankle turn [s]
 
 # Landing feedback: the swing leg's IK starts from the real waist (measured stance sole and stance

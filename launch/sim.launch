@@ -19,6 +19,7 @@
     <param name="robot_config" value="$(find safe_locomotion)/config/chidori_robot.yaml"/>
     <param name="sim_config" value="$(find safe_locomotion)/config/chidori_sim.yaml"/>
     <param name="walking_config" value="$(find safe_locomotion)/config/walking_controller.yaml"/>
+    <param name="footstep_model" value="$(find safe_locomotion)/config/chidori_footsteps.yaml"/>
     <param name="world" value="$(arg world_file)"/>
     <param name="real_time_factor" value="$(arg rate)"/>
     <param name="paused" value="$(arg paused)"/>

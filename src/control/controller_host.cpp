@@ -12,6 +12,8 @@ std::string validate(const HostParameters& p) {
   if (!(p.fall_tilt > 0.0 && p.fall_tilt < M_PI)) return "host: fall_tilt must be in (0, pi) [rad]";
   if (!(p.fall_waist_height >= 0.0 && std::isfinite(p.fall_waist_height))) return "host: fall_waist_height must be >= 0 [m]";
   if (!(p.gravity > 0.0 && std::isfinite(p.gravity))) return "host: gravity must be > 0 [m/s^2]";
+  if (const std::string error = robot::validate(p.envelope); !error.empty()) return "host: " + error;
+  if (!(p.envelope_tolerance >= 0.0 && p.envelope_tolerance <= 0.05)) return "host: envelope_tolerance must be in [0, 0.05] [m]";
   return validate(p.estimator);
 }
 
@@ -163,6 +165,15 @@ std::uint64_t ControllerHost::walk(const std::vector<Footstep>& steps, const std
   }
   if (controller_->mode() == ControllerMode::kUninitialized) return refuse(StatusCode::kRobotNotReady, "the controller is not running yet");
   if (fallen_) return refuse(StatusCode::kRobotNotReady, "the robot has fallen");
+  // Each step against the envelope around the other foot where it will be then (the plan's, or
+  // now the estimate's); a walk in progress ends at its own footsteps, checked again at its start.
+  std::array<Eigen::Isometry3d, 2> soles = estimate().sole;
+  for (std::size_t i = 0; i < steps.size(); ++i) {
+    const std::string why = robot::checkStep(parameters_.envelope, steps[i].leg, soles[index(otherLeg(steps[i].leg))],
+                                             steps[i].sole, parameters_.envelope_tolerance);
+    if (!why.empty()) return refuse(StatusCode::kUnreachableStep, "footstep " + std::to_string(i) + ": " + why);
+    soles[index(steps[i].leg)] = steps[i].sole;
+  }
   if (active_goal_ != 0 && active_goal_ != walking_goal_) finish(active_goal_, StatusCode::kPreempted, "replaced by a new goal");
   if (walking_goal_ != 0) controller_->preempt();  // it ends PREEMPTED in double support, then this one walks
   active_goal_ = next_goal_++;

@@ -14,16 +14,22 @@ Eigen::Vector3d midpoint(const std::array<Eigen::Isometry3d, 2>& soles) {
   return 0.5 * (soles[0].translation() + soles[1].translation());
 }
 
+// Bounds beyond which no CHIDORI step is meaningful: a step longer than 10 s, a swing higher than
+// the shin (a 2 m swing made the robot fall).
+constexpr double kMaxStepTime = 10.0;      // [s]
+constexpr double kMaxSwingHeight = 0.25;   // [m]
+
 // The sole must face down onto a walkable surface: its z axis at most 60 degrees from vertical.
 bool isUpright(const Eigen::Isometry3d& sole) { return sole.linear()(2, 2) > 0.5; }
 
 }  // namespace
 
 std::string validate(const GaitParameters& p) {
-  if (!finiteAbove(p.step_time, 0.0)) return "step_time must be a finite number > 0 [s]";
+  if (!(finiteAbove(p.step_time, 0.0) && p.step_time <= kMaxStepTime)) return "step_time must be in (0, 10] [s]";
   if (!(std::isfinite(p.double_support_ratio) && p.double_support_ratio > 0.0 && p.double_support_ratio < 1.0))
     return "double_support_ratio must be in (0, 1) [-]";
-  if (!finiteAtLeast(p.swing_height, 0.0)) return "swing_height must be a finite number >= 0 [m]";
+  if (!(finiteAtLeast(p.swing_height, 0.0) && p.swing_height <= kMaxSwingHeight))
+    return "swing_height must be in [0, 0.25] [m]";
   if (!(finiteAtLeast(p.swing_horizontal_delay, 0.0) && p.swing_horizontal_delay < 0.5))
     return "swing_horizontal_delay must be in [0, 0.5) [-]";
   if (!finiteAtLeast(p.start_hold_time, 0.0)) return "start_hold_time must be a finite number >= 0 [s]";
@@ -51,6 +57,10 @@ std::string GaitPlan::build(const Eigen::Isometry3d& left_sole, const Eigen::Iso
     if (step.leg != Leg::kLeft && step.leg != Leg::kRight) return where.str() + "leg must be LEFT or RIGHT";
     if (!isValidPose(step.sole)) return where.str() + "sole pose must be a finite rigid transform";
     if (!isUpright(step.sole)) return where.str() + "sole is tilted more than 60 degrees from horizontal";
+    if (!(std::isfinite(step.step_time) && step.step_time >= 0.0 && step.step_time <= kMaxStepTime))
+      return where.str() + "step_time must be 0 (the gait's) or in (0, 10] [s]";
+    if (!(std::isfinite(step.swing_height) && step.swing_height >= 0.0 && step.swing_height <= kMaxSwingHeight))
+      return where.str() + "swing_height must be 0 (the gait's) or in (0, 0.25] [m]";
     const Eigen::Vector3d delta = step.sole.translation() - soles[index(step.leg)].translation();
     if (delta.head<2>().norm() > parameters.max_step_length) {
       where << "moves the sole " << delta.head<2>().norm() << " m, more than max_step_length "
@@ -70,8 +80,11 @@ std::string GaitPlan::build(const Eigen::Isometry3d& left_sole, const Eigen::Iso
   result.steps_ = steps;
   result.initial_soles_ = {left_sole, right_sole};
   soles = result.initial_soles_;
-  const double double_support = parameters.step_time * parameters.double_support_ratio;
-  const double single_support = parameters.step_time - double_support;
+  // Each step's own time (or the gait's) splits into the double support before it and its swing.
+  const auto stepTime = [&](int i) {
+    const double own = steps[static_cast<std::size_t>(i)].step_time;
+    return own > 0.0 ? own : parameters.step_time;
+  };
   double t = 0.0;
   auto add = [&](PhaseType type, double duration, int step_index, const Eigen::Vector3d& zmp_begin,
                  const Eigen::Vector3d& zmp_end) -> Phase& {
@@ -99,13 +112,15 @@ std::string GaitPlan::build(const Eigen::Isometry3d& left_sole, const Eigen::Iso
   for (int i = 0; i < n; ++i) {
     const Footstep& step = steps[static_cast<std::size_t>(i)];
     const Eigen::Vector3d support = soles[index(otherLeg(step.leg))].translation();
-    Phase& swing = add(PhaseType::kSingleSupport, single_support, i, support, support);
+    Phase& swing = add(PhaseType::kSingleSupport, stepTime(i) * (1.0 - parameters.double_support_ratio), i, support, support);
     swing.swing_leg = step.leg;
     swing.swing_target = step.sole;
+    swing.swing_height = step.swing_height > 0.0 ? step.swing_height : parameters.swing_height;
     soles[index(step.leg)] = step.sole;
     if (i + 1 < n) {
       const Leg next_support = otherLeg(steps[static_cast<std::size_t>(i + 1)].leg);
-      add(PhaseType::kDoubleSupport, double_support, i + 1, support, soles[index(next_support)].translation());
+      add(PhaseType::kDoubleSupport, stepTime(i + 1) * parameters.double_support_ratio, i + 1, support,
+          soles[index(next_support)].translation());
     } else {
       add(PhaseType::kDoubleSupport, parameters.final_double_support_time, n, support, midpoint(soles));
     }
@@ -172,7 +187,7 @@ GaitPlanSample GaitPlan::sample(double t) const {
   out.zmp = phase.zmp_begin + (phase.zmp_end - phase.zmp_begin) * tau;
   out.ground_height = groundHeight(t);
   if (phase.type == PhaseType::kSingleSupport) {
-    const SwingShape shape{parameters_.swing_height, parameters_.swing_horizontal_delay};
+    const SwingShape shape{phase.swing_height, parameters_.swing_horizontal_delay};
     out.sole[index(phase.swing_leg)] =
         swingSolePose(phase.sole_begin[index(phase.swing_leg)], phase.swing_target, shape, tau);
     out.support[index(phase.swing_leg)] = false;

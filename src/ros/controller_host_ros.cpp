@@ -36,8 +36,9 @@ ControllerHostRos::ControllerHostRos(ros::NodeHandle nh, ros::NodeHandle private
                                      const robot::RobotDescription& description, robot::RobotInterface& robot,
                                      double control_period)
     : nh_(nh) {
-  std::string config_path;
+  std::string config_path, envelope_path;
   private_nh.param<std::string>("walking_config", config_path, "");
+  private_nh.param<std::string>("footstep_model", envelope_path, "");
   private_nh.param<std::string>("map_frame", map_frame_, "map");
   private_nh.param<std::string>("odom_frame", odom_frame_, "odom");
   base_frame_ = description.hardware.root_link;
@@ -45,7 +46,9 @@ ControllerHostRos::ControllerHostRos(ros::NodeHandle nh, ros::NodeHandle private
     control::WalkingControllerConfig config =
         config_path.empty() ? control::WalkingControllerConfig{} : control::loadWalkingControllerConfig(config_path);
     config.preview.dt = config.stance.dt = control_period;  // one controller tick per control period
-    host_ = std::make_unique<control::ControllerHost>(description, config, robot);
+    control::HostParameters parameters;
+    if (!envelope_path.empty()) robot::loadStepEnvelope(envelope_path, parameters.envelope);  // the planner's too
+    host_ = std::make_unique<control::ControllerHost>(description, config, robot, parameters);
   } catch (const std::exception& e) {
     ROS_ERROR_NAMED("controller_host", "controller host not started: %s", e.what());
     return;
@@ -119,7 +122,7 @@ void ControllerHostRos::onGoal() {
     }
     Eigen::Isometry3d pose;
     tf2::fromMsg(f.pose, pose);
-    steps.push_back({f.leg == Footstep::LEFT ? Leg::kLeft : Leg::kRight, odom_from_frame * pose});
+    steps.push_back({f.leg == Footstep::LEFT ? Leg::kLeft : Leg::kRight, odom_from_frame * pose, f.step_time, f.swing_height});
   }
   control::GaitParameters gait = host_->controller().config().gait;
   if (goal->step_time > 0.0) gait.step_time = goal->step_time;

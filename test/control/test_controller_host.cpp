@@ -175,10 +175,24 @@ TEST_F(ControllerHostTest, RefusalsChangeNothing) {
   EXPECT_EQ(host_->walk(steps, std::nullopt, &status), 0u);
   EXPECT_EQ(status.code, StatusCode::kInvalidArgument);
   EXPECT_EQ(host_->activeGoal(), 0u);
-  // A step 2 m away is accepted by the host but refused by the controller before it moves.
-  steps = forward(2, 0.1);
-  steps[0].sole.translation().x() += 2.0;
-  const std::uint64_t far = host_->walk(steps, std::nullopt, &status);
+  // Steps outside the step envelope are refused before the robot moves: too far, crossed feet, a
+  // 90 deg turn, too high.
+  const struct { double dx, dy, dz, yaw; const char* why; } outside[] = {
+      {0.5, 0.0, 0.0, 0.0, "max_forward"}, {0.0, 0.3, 0.0, 0.0, "min_lateral"},
+      {0.0, 0.0, 0.0, 1.57, "max_turn"}, {0.0, 0.0, 0.2, 0.0, "max_step_up"}};
+  for (const auto& o : outside) {
+    steps = forward(2, 0.1);
+    steps[0].sole.translation() += Eigen::Vector3d(o.dx, o.dy, o.dz);
+    steps[0].sole.rotate(Eigen::AngleAxisd(o.yaw, Eigen::Vector3d::UnitZ()));
+    EXPECT_EQ(host_->walk(steps, std::nullopt, &status), 0u) << o.why;
+    EXPECT_EQ(status.code, StatusCode::kUnreachableStep) << o.why;
+    EXPECT_NE(status.message.find(o.why), std::string::npos) << status.message;
+    EXPECT_EQ(host_->activeGoal(), 0u);
+  }
+  // A gait the controller refuses (swing 2 m high) ends the goal before it moves.
+  GaitParameters high = host_->controller().config().gait;
+  high.swing_height = 2.0;
+  const std::uint64_t far = host_->walk(forward(2, 0.1), high, &status);
   run(0.1);
   ASSERT_NE(outcomeOf(far), nullptr);
   EXPECT_EQ(outcomeOf(far)->status.code, StatusCode::kUnreachableStep);

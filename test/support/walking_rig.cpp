@@ -35,6 +35,7 @@ WalkingRig::WalkingRig(scenario::Scenario scene)
   robot_ = std::make_unique<sim::SimulatedRobot>(*sim_, [this] { tick(); });
   sc::HostParameters hp;
   hp.gravity = config.gravity;
+  robot::loadStepEnvelope(kFootstepModel, hp.envelope);
   host_ = std::make_unique<sc::ControllerHost>(description_, cc, *robot_, hp);
   // The localisation prior: the simulator's soles when the controller starts (odom = world then;
   // only the estimate's drift after).
@@ -58,6 +59,8 @@ void WalkingRig::tick() {
     l.planned = r.planned;
     l.estimated = r.measured;
     l.truth = sim_->linkPose(description_.forceSensor(r.leg).sole_frame);
+    l.other_estimated = host_->estimate().sole[index(otherLeg(r.leg))];
+    l.other_truth = sim_->linkPose(description_.forceSensor(otherLeg(r.leg)).sole_frame);
     landings_.push_back(l);
   }
   if (on_tick) on_tick(host_->controller().output());

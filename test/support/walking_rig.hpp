@@ -25,6 +25,7 @@ namespace sc = safe_locomotion::control;
 inline const char* kUrdfPath = "urdf/chidori.urdf";
 inline const char* kRobotConfig = "config/chidori_robot.yaml";
 inline const char* kControllerConfig = "config/walking_controller.yaml";
+inline const char* kFootstepModel = "config/chidori_footsteps.yaml";  ///< the step envelope
 
 /// Seed of the simulator's sensor noise: WALKING_TEST_SEED when set (scripts/soak), else 1.
 std::uint32_t testSeed();
@@ -37,9 +38,15 @@ struct Landing {
   int index{-1};
   sc::Leg leg{sc::Leg::kLeft};
   Eigen::Isometry3d planned, estimated, truth;
+  Eigen::Isometry3d other_estimated, other_truth;  ///< the other sole at the same time
   double error() const { return (truth.translation() - planned.translation()).norm(); }            ///< [m]
   double yawError() const;                                                                         ///< [rad]
   double estimateError() const { return (truth.translation() - estimated.translation()).norm(); }  ///< [m]
+  /// The landing's error relative to the other sole: the step the robot placed against the step it
+  /// was asked for from where it believed its other foot was (free of the odometry's drift) [m].
+  double relativeError() const {
+    return ((truth.translation() - other_truth.translation()) - (planned.translation() - other_estimated.translation())).norm();
+  }
 };
 
 /// Simulator + robot interface + controller host, the host ticking once per physics step.

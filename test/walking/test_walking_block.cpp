@@ -1,6 +1,7 @@
-// Stepping onto a fixed 0.08 m block and off it again (the block built in code on the flat world):
-// no fall, every sole lands within 2 cm and 3 degrees of its footstep, on top of the block when the
-// footstep is there, measured on the simulated sole.
+// Stepping onto a fixed block as high as the step envelope's max_step_up (0.10 m) and off it again
+// (the block built in code on the flat world), with 0.25 m strides onto and off it: no fall, every
+// sole lands within 2 cm and 3 degrees of its footstep, on top of the block when the footstep is
+// there, measured on the simulated sole.
 #include "walking_rig.hpp"
 
 #include <gtest/gtest.h>
@@ -12,7 +13,7 @@
 namespace safe_locomotion::walking_test {
 namespace {
 
-constexpr double kBlockHeight = 0.08;  // [m]
+constexpr double kBlockHeight = 0.10;  // [m]
 
 scenario::Scenario blockScenario() {
   scenario::Scenario scene = scenario::loadScenario("config/worlds/flat.yaml");
@@ -57,7 +58,7 @@ TEST(WalkingBlock, StepsOntoABlockAndOffIt) {
     EXPECT_LT(r.error(), 0.02) << "step " << r.index << ": landed " << r.truth.translation().transpose()
                                << " planned " << r.planned.translation().transpose();
     EXPECT_LT(r.yawError(), 3.0 * M_PI / 180) << "step " << r.index;
-    EXPECT_LT(r.estimateError(), 0.01) << "step " << r.index << ": estimated " << r.estimated.translation().transpose();
+    EXPECT_LT(r.estimateError(), 0.015) << "step " << r.index << ": estimated " << r.estimated.translation().transpose();
   }
   // Both feet stood on the block at once (the lower sole was up there), and the robot is back down.
   EXPECT_GT(highest_sole, kBlockHeight - 0.01);

@@ -44,13 +44,14 @@ std::vector<sc::Footstep> sideways(int n, double shift, double x) {
   return steps;
 }
 
-// Turning in place about (x, y) by `total` [rad] in steps of 30 degrees, the left foot leading.
+// Turning in place about (x, y) by `total` [rad] in steps of 20 degrees (the step envelope's
+// max_turn_out), the left foot leading.
 std::vector<sc::Footstep> turn(double x, double y, double total) {
   std::vector<sc::Footstep> steps;
   double yaw = 0.0;
   for (int i = 0; yaw < total - 1e-9 || i % 2 == 1; ++i) {
     const sc::Leg leg = i % 2 == 0 ? sc::Leg::kLeft : sc::Leg::kRight;
-    if (leg == sc::Leg::kLeft) yaw = std::min(total, yaw + M_PI / 6);
+    if (leg == sc::Leg::kLeft) yaw = std::min(total, yaw + M_PI / 9);
     const double side = leg == sc::Leg::kLeft ? kHalfWidth : -kHalfWidth;
     steps.push_back({leg, sole(x - std::sin(yaw) * side, y + std::cos(yaw) * side, 0.0, yaw)});
   }

@@ -10,6 +10,7 @@
 #include "safe_locomotion/control/walking_controller.hpp"
 #include "safe_locomotion/robot/robot_description.hpp"
 #include "safe_locomotion/robot/robot_interface.hpp"
+#include "safe_locomotion/robot/step_envelope.hpp"
 
 #include <cstdint>
 #include <deque>
@@ -27,6 +28,10 @@ struct HostParameters {
   double fall_waist_height{0.45};  ///< fallen when the waist is lower above the anchor sole [m]
   double gravity{9.80665};         ///< [m/s^2]
   EstimatorParameters estimator;
+  /// Every footstep must lie in this envelope around the other foot's sole before it (the first
+  /// around the estimated stance); config/chidori_footsteps.yaml, as the planner's.
+  robot::StepEnvelope envelope;
+  double envelope_tolerance{0.01};  ///< slack for the estimated stance [m] (and that / 0.1 m [rad])
 };
 
 /// Empty when valid, else why not.
@@ -74,7 +79,8 @@ class ControllerHost {
   /// Queues a walk of `steps` (sole poses in the odometry frame); it starts once the robot is at rest
   /// in double support. A goal still pending ends PREEMPTED at once; a walk in progress is preempted
   /// and this one starts when it stands. Returns the goal id, or an error (kInvalidArgument for a
-  /// non-finite pose, kRobotNotReady before the controller runs) and nothing changes.
+  /// non-finite pose, kUnreachableStep for a step outside the envelope, kRobotNotReady before the
+  /// controller runs) and nothing changes.
   std::uint64_t walk(const std::vector<Footstep>& steps, const std::optional<GaitParameters>& gait, Outcome* status);
   /// Cancels the current goal: a pending one ends PREEMPTED now, a walking one in double support.
   void cancel();

@@ -15,13 +15,15 @@ namespace safe_locomotion::control {
 struct Footstep {
   Leg leg{Leg::kLeft};
   Eigen::Isometry3d sole{Eigen::Isometry3d::Identity()};  ///< target sole pose [m]
+  double step_time{0.0};     ///< this step's duration, single support and the double support before it [s]; 0: the gait's
+  double swing_height{0.0};  ///< this step's swing apex above the higher foothold [m]; 0: the gait's
 };
 
 /// Timing and swing parameters. Defaults follow hrpsys-base AutoBalancer's gait generator.
 struct GaitParameters {
-  double step_time{1.0};                   ///< one step: double support + single support [s], > 0
+  double step_time{1.0};                   ///< one step: double support + single support [s], in (0, 10]
   double double_support_ratio{0.2};        ///< fraction of step_time in double support [-], in (0, 1)
-  double swing_height{0.05};               ///< swing apex above the higher foothold [m], >= 0
+  double swing_height{0.05};               ///< swing apex above the higher foothold [m], in [0, 0.25]
   double swing_horizontal_delay{0.15};     ///< SwingShape::horizontal_delay [-], in [0, 0.5)
   double start_hold_time{1.2};             ///< ZMP held between the feet before the first shift [s], >= 0:
                                            ///< the preview controller starts at rest, and a reference that
@@ -65,6 +67,7 @@ class GaitPlan {
     std::array<Eigen::Isometry3d, 2> sole_begin{Eigen::Isometry3d::Identity(), Eigen::Isometry3d::Identity()};
     Leg swing_leg{Leg::kLeft};                           ///< single support only
     Eigen::Isometry3d swing_target{Eigen::Isometry3d::Identity()};  ///< single support only
+    double swing_height{0.0};  ///< single support only [m]
     double height_target{0.0};  ///< ground height for the COG: support sole (single support), lower sole [m]
   };
 

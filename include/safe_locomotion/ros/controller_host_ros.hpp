@@ -23,7 +23,8 @@ namespace safe_locomotion {
 
 class ControllerHostRos {
  public:
-  /// Reads ~walking_config (YAML) and the frame names from `private_nh`; `control_period` is the
+  /// Reads ~walking_config (YAML), ~footstep_model (the step envelope, config/chidori_footsteps.yaml)
+  /// and the frame names from `private_nh`; `control_period` is the
   /// robot's [s]. configured() is false (and nothing is advertised) on an invalid configuration.
   ControllerHostRos(ros::NodeHandle nh, ros::NodeHandle private_nh, const robot::RobotDescription& description,
                     robot::RobotInterface& robot, double control_period);
