@@ -86,7 +86,9 @@ TEST(WalkingFlat, ForwardSidewaysAndTurnLandOnTheFootsteps) {
     }
     EXPECT_FALSE(rig.sim().fallen()) << segment.name;
   }
-  EXPECT_EQ(landed, 20);
+  std::size_t planned = 0;
+  for (const Segment& segment : segments) planned += segment.steps.size();
+  EXPECT_EQ(landed, static_cast<int>(planned));
   std::cout << "worst sole error over " << landed << " steps: " << worst_position * 1000 << " mm, "
             << worst_yaw * 180 / M_PI << " deg; worst estimate error " << worst_estimate * 1000 << " mm\n";
 }
