@@ -102,6 +102,15 @@ bool WalkingRig::walk(const std::vector<sc::Footstep>& steps, double timeout, co
   return ran && outcome_.status.isOk();
 }
 
+Eigen::Isometry3d WalkingRig::odomFromMap() const {
+  return host_->estimate().base * sim_->linkPose(description_.hardware.root_link).inverse();
+}
+
+std::array<Eigen::Isometry3d, 2> WalkingRig::trueSoles() const {
+  return {sim_->linkPose(description_.forceSensor(sc::Leg::kLeft).sole_frame),
+          sim_->linkPose(description_.forceSensor(sc::Leg::kRight).sole_frame)};
+}
+
 double WalkingRig::soleEstimateError(sc::Leg leg) const {
   const Eigen::Isometry3d truth = sim_->linkPose(description_.forceSensor(leg).sole_frame);
   return (truth.translation() - host_->estimate().sole[index(leg)].translation()).norm();

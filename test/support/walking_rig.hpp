@@ -73,6 +73,11 @@ class WalkingRig {
   /// Landings of the last walk, in order.
   const std::vector<Landing>& landings() const { return landings_; }
   const sc::WalkOutcome& lastOutcome() const { return outcome_; }
+  /// odom from map (= the simulator's world): the perfect localisation chidori_sim publishes as
+  /// map -> odom, so footsteps planned on the map are walked in the drifting odometry frame.
+  Eigen::Isometry3d odomFromMap() const;
+  /// The true sole poses now (as a map-frame planner with perfect localisation sees them).
+  std::array<Eigen::Isometry3d, 2> trueSoles() const;
   /// The estimated pose of a sole now against the truth [m].
   double soleEstimateError(sc::Leg leg) const;
   /// Wall time spent in the host's ticks [s].

@@ -1,8 +1,9 @@
 // The step envelope is what the robot walks: every step of the planner's successor set
 // (config/chidori_footsteps.yaml), from a standing stance and in the middle of a walk, on flat
-// ground, lands within 2 cm with no fall. The trials follow each other in one run, planned from the
-// robot's own estimate as a planner would, so each landing is measured against the other sole (the
-// step placed against the step asked for), free of the odometry's drift over the run. Each trial steps the right foot to the successor, then
+// ground, lands within 2 cm with no fall. The trials follow each other in one run; each is laid out
+// on the map (the floor, from where the soles are, as a planner with chidori_sim's perfect
+// localisation would) and walked in the odometry frame; each landing is measured against the other
+// sole (the step placed against the step asked for), free of the odometry's drift over the run. Each trial steps the right foot to the successor, then
 // brings the left beside it (nominal separation); the next trial starts where the last ended.
 // The test runs the set's extremes (every combination of its smallest and largest dx, lateral and
 // turn, and dx = 0); WALKING_ENVELOPE_FULL=1 (scripts/soak) runs all of it.
@@ -21,10 +22,10 @@ namespace safe_locomotion::walking_test {
 namespace {
 
 constexpr double kMaxError = 0.02;  // [m]
-// Mid-walk (after two 0.2 m steps forward) a step backwards falls: the body's momentum carries it
-// over the stepping foot (dx -0.15, lateral 0.28, 20 deg fell at 1.0 s per step). Until the
-// controller adapts its timing to such a reversal, mid-walk trials cover the successors from
-// standing still in place forward.
+// Mid-walk (after two 0.2 m steps forward) the step backwards (dx -0.15, lateral 0.28, 20 deg) falls
+// when it comes after the other mid-walk trials of the run, though it walks from a fresh start, and
+// a longer step time (1.3 s, 1.6 s) does not save it. Until that is understood, mid-walk trials cover
+// the successors from in place forward.
 constexpr double kMidWalkMinDx = 0.0;  // [m]
 
 // The swing sole `offset` (dx, lateral, outward turn) from `stance`, for `swing`.
@@ -68,8 +69,10 @@ TEST_P(WalkingEnvelope, EverySuccessorLandsWithin2cm) {
   double worst = 0.0;
   int trials = 0;
   for (const planner::StepOffset& s : successors) {
-    if (mid_walk && s.dx < kMidWalkMinDx) continue;
-    const std::array<Eigen::Isometry3d, 2> now = rig.host().estimate().sole;
+    if (mid_walk && s.dx < kMidWalkMinDx) continue;  // see kMidWalkMinDx
+    std::array<Eigen::Isometry3d, 2> now = rig.trueSoles();
+    for (Eigen::Isometry3d& sole : now) sole = stepFrom(sole, sc::Leg::kLeft, 0.0, 0.0, 0.0);  // on the floor, flat
+    for (Eigen::Isometry3d& sole : now) sole.translation().z() = 0.0;
     std::vector<sc::Footstep> steps;
     Eigen::Isometry3d left = now[0], right = now[1];
     if (mid_walk) {  // two 0.2 m steps first, so the successor is taken with the body moving
@@ -81,6 +84,8 @@ TEST_P(WalkingEnvelope, EverySuccessorLandsWithin2cm) {
     right = stepFrom(left, sc::Leg::kRight, s.dx, s.lateral, s.turn);
     steps.push_back({sc::Leg::kRight, right});
     steps.push_back({sc::Leg::kLeft, stepFrom(right, sc::Leg::kLeft, 0.0, model.nominal_separation, 0.0)});
+    const Eigen::Isometry3d odom_from_map = rig.odomFromMap();
+    for (sc::Footstep& step : steps) step.sole = odom_from_map * step.sole;
     const std::string what = "successor dx " + std::to_string(s.dx) + " lateral " + std::to_string(s.lateral) +
                              " turn " + std::to_string(s.turn * 180 / M_PI) + " deg";
     ASSERT_TRUE(rig.walk(steps)) << what << ": " << rig.lastOutcome().status.message;
