@@ -32,8 +32,8 @@ gait:
   initial_double_support_time: 0.8  # ZMP from between the feet onto the first support foot [s]
   final_double_support_time: 0.8    # ZMP from the last support foot back to between the feet [s]
   settle_time: 1.6                  # final hold while the COG settles (the walk ends after it) [s]
-  max_step_length: 0.6              # reject a footstep moving its sole farther than this [m]
-  max_step_height: 0.3              # reject a footstep changing its sole height more than this [m]
+  # How far a footstep may be from the other foot is the step envelope's (config/chidori_footsteps.yaml
+  # limits, the planner's too), checked by the controller host before the robot moves.
 
 # Quasi-static stance mode (foothold ascertainment): COG and swing sole move toward their targets at
 # bounded speed (StanceCommand's bounds override these when > 0).

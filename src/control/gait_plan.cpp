@@ -38,8 +38,6 @@ std::string validate(const GaitParameters& p) {
   if (!finiteAbove(p.final_double_support_time, 0.0))
     return "final_double_support_time must be a finite number > 0 [s]";
   if (!finiteAtLeast(p.settle_time, 0.0)) return "settle_time must be a finite number >= 0 [s]";
-  if (!finiteAbove(p.max_step_length, 0.0)) return "max_step_length must be a finite number > 0 [m]";
-  if (!finiteAbove(p.max_step_height, 0.0)) return "max_step_height must be a finite number > 0 [m]";
   return "";
 }
 
@@ -49,7 +47,6 @@ std::string GaitPlan::build(const Eigen::Isometry3d& left_sole, const Eigen::Iso
   if (std::string error = validate(parameters); !error.empty()) return "gait parameters: " + error;
   if (!isValidPose(left_sole) || !isValidPose(right_sole))
     return "current sole poses must be finite rigid transforms";
-  std::array<Eigen::Isometry3d, 2> soles{left_sole, right_sole};
   for (std::size_t i = 0; i < steps.size(); ++i) {
     const Footstep& step = steps[i];
     std::ostringstream where;
@@ -61,25 +58,13 @@ std::string GaitPlan::build(const Eigen::Isometry3d& left_sole, const Eigen::Iso
       return where.str() + "step_time must be 0 (the gait's) or in (0, 10] [s]";
     if (!(std::isfinite(step.swing_height) && step.swing_height >= 0.0 && step.swing_height <= kMaxSwingHeight))
       return where.str() + "swing_height must be 0 (the gait's) or in (0, 0.25] [m]";
-    const Eigen::Vector3d delta = step.sole.translation() - soles[index(step.leg)].translation();
-    if (delta.head<2>().norm() > parameters.max_step_length) {
-      where << "moves the sole " << delta.head<2>().norm() << " m, more than max_step_length "
-            << parameters.max_step_length << " m";
-      return where.str();
-    }
-    if (std::abs(delta.z()) > parameters.max_step_height) {
-      where << "changes the sole height by " << delta.z() << " m, more than max_step_height "
-            << parameters.max_step_height << " m";
-      return where.str();
-    }
-    soles[index(step.leg)] = step.sole;
   }
 
   GaitPlan result;
   result.parameters_ = parameters;
   result.steps_ = steps;
   result.initial_soles_ = {left_sole, right_sole};
-  soles = result.initial_soles_;
+  std::array<Eigen::Isometry3d, 2> soles = result.initial_soles_;
   // Each step's own time (or the gait's) splits into the double support before it and its swing.
   const auto stepTime = [&](int i) {
     const double own = steps[static_cast<std::size_t>(i)].step_time;

@@ -149,9 +149,7 @@ WalkingControllerConfig parseWalkingControllerConfig(const std::string& yaml, co
             .number("start_hold_time", c.gait.start_hold_time)
             .number("initial_double_support_time", c.gait.initial_double_support_time)
             .number("final_double_support_time", c.gait.final_double_support_time)
-            .number("settle_time", c.gait.settle_time)
-            .number("max_step_length", c.gait.max_step_length)
-            .number("max_step_height", c.gait.max_step_height);
+            .number("settle_time", c.gait.settle_time);
       })
       .section("stance", [&](Section& s) {
         s.number("max_linear_velocity", c.stance.max_linear_velocity)

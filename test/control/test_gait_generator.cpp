@@ -113,8 +113,11 @@ TEST(GaitPlan, BadInputIsRejectedAndLeavesThePlanUnchanged) {
       {"NaN pose", {{sc::Leg::kRight, nan_pose}}, {}},
       {"upside-down sole", {{sc::Leg::kRight, flipped}}, {}},
       {"non-rigid rotation", {{sc::Leg::kRight, sheared}}, {}},
-      {"step too long", {{sc::Leg::kRight, sole(0.9, -0.1)}}, {}},
-      {"step too high", {{sc::Leg::kRight, sole(0.2, -0.1, 0.5)}}, {}},
+      // How far a step may go is the step envelope's (robot/step_envelope.hpp), checked by the host;
+      // the plan refuses what no step can be.
+      {"step time 11 s", {{sc::Leg::kRight, sole(0.2, -0.1), 11.0}}, {}},
+      {"swing 2 m high", {{sc::Leg::kRight, sole(0.2, -0.1), 0.0, 2.0}}, {}},
+      {"negative swing", {{sc::Leg::kRight, sole(0.2, -0.1), 0.0, -0.1}}, {}},
       {"double support ratio 1", {{sc::Leg::kRight, sole(0.2, -0.1)}}, bad_ratio},
       {"negative step time", {{sc::Leg::kRight, sole(0.2, -0.1)}}, bad_time},
   };
@@ -208,7 +211,7 @@ TEST(GaitGenerator, BadStartChangesNothing) {
   ASSERT_EQ(generator.start(sole(0, 0.1), sole(0, -0.1), {{sc::Leg::kRight, sole(0.2, -0.1)}}), "");
   for (int k = 0; k < 50; ++k) generator.step();
   const sc::BodyTarget before = generator.current();
-  EXPECT_NE(generator.start(sole(0, 0.1), sole(0, -0.1), {{sc::Leg::kRight, sole(2.0, -0.1)}}), "");
+  EXPECT_NE(generator.start(sole(0, 0.1), sole(0, -0.1), {{sc::Leg::kRight, sole(0.2, -0.1), 1e300}}), "");
   EXPECT_NE(generator.start(sole(0, 0.1), sole(0, -0.1), {}, Eigen::Vector2d(std::nan(""), 0.0)), "");
   EXPECT_EQ(generator.current().time, before.time);
   EXPECT_EQ(generator.plan().steps().size(), 1u);

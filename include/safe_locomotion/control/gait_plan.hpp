@@ -31,8 +31,6 @@ struct GaitParameters {
   double initial_double_support_time{0.8}; ///< ZMP from between the feet to the first support foot [s], > 0
   double final_double_support_time{0.8};   ///< ZMP from the last support foot to between the feet [s], > 0
   double settle_time{1.6};                 ///< hold between the feet at the end, COG settles [s], >= 0
-  double max_step_length{0.6};             ///< reject a footstep farther than this from the previous foothold [m]
-  double max_step_height{0.3};             ///< reject a footstep higher / lower than this [m]
 };
 
 /// Empty string when valid, else a sentence saying which parameter is wrong.

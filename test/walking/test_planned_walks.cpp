@@ -1,0 +1,161 @@
+// The planner's own plans, walked: the footstep planner (config/chidori_footsteps.yaml, the same
+// step envelope the controller checks) plans on the scenario's terrain with every cost known, and
+// the controller host walks the whole plan in simulation, planned on the map and walked in odom
+// through chidori_sim's perfect localisation. No fall, every landing within 2 cm of its footstep
+// on the map (the simulator's truth):
+// - flat ground, 20 goals from jsk_footstep_planner's +-3 m goal grid (0.5 m, 8 headings), one after
+//   the other from where the last walk ended;
+// - fig6.yaml and fig9.yaml with Table IV's costs (the crossing on the metal frame);
+// - footholds at different heights (0.05 m and 0.10 m blocks on the way).
+#include "planner_scenes.hpp"
+#include "safe_locomotion/planner/footstep_planner.hpp"
+#include "safe_locomotion/planner/planner_parameters.hpp"
+#include "safe_locomotion/terrain/scenario_rasterizer.hpp"
+#include "walking_rig.hpp"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <iostream>
+
+namespace safe_locomotion::walking_test {
+namespace {
+
+namespace pl = safe_locomotion::planner;
+constexpr double kMaxError = 0.02;  // [m]
+
+struct WalkFigures {
+  int steps{0};
+  double worst{0.0};  // [m]
+};
+
+pl::FootPose2D pose2D(const Eigen::Isometry3d& sole) {
+  return {sole.translation().x(), sole.translation().y(), yawOf(sole)};
+}
+
+Eigen::Isometry3d sole3D(const pl::PlannedFootstep& f) {
+  Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
+  pose.translation() << f.pose.x, f.pose.y, f.z;
+  pose.linear() = f.orientation.normalized().toRotationMatrix();
+  return pose;
+}
+
+// Plans from where the robot stands to `goal` and walks the full plan; gtest failures inside.
+WalkFigures planAndWalk(WalkingRig& rig, pl::FootstepPlanner& planner, const terrain::TerrainMap& map,
+                        const terrain::SafetyCostTable& costs, const pl::StancePose& goal, const std::string& what) {
+  WalkFigures figures;
+  const std::array<Eigen::Isometry3d, 2> soles = rig.trueSoles();
+  pl::PlanRequest request;
+  request.start_left = pose2D(soles[0]);
+  request.start_right = pose2D(soles[1]);
+  request.goal = goal;
+  request.time_limit = 10.0;
+  const pl::PlanResult plan = planner.plan(map, costs, request);
+  EXPECT_TRUE(plan.reaches_goal && !plan.partial) << what << ": " << plan.message;
+  if (plan.full_plan.empty()) return figures;
+  std::vector<Eigen::Isometry3d> on_map;
+  std::vector<sc::Footstep> steps;
+  const Eigen::Isometry3d odom_from_map = rig.odomFromMap();
+  for (const pl::PlannedFootstep& f : plan.full_plan) {
+    on_map.push_back(sole3D(f));
+    steps.push_back({f.leg, odom_from_map * on_map.back(), 0.0, f.swing_height});
+  }
+  EXPECT_TRUE(rig.walk(steps, 30.0 + 2.0 * static_cast<double>(steps.size())))
+      << what << ": " << rig.lastOutcome().status.message;
+  for (const Landing& l : rig.landings()) {
+    const double error = (l.truth.translation() - on_map[static_cast<std::size_t>(l.index)].translation()).norm();
+    EXPECT_LT(error, kMaxError) << what << ", step " << l.index << " of " << steps.size() << ": landed "
+                                << l.truth.translation().transpose() << " planned "
+                                << on_map[static_cast<std::size_t>(l.index)].translation().transpose();
+    figures.worst = std::max(figures.worst, error);
+  }
+  figures.steps = static_cast<int>(rig.landings().size());
+  EXPECT_EQ(figures.steps, static_cast<int>(steps.size())) << what;
+  return figures;
+}
+
+pl::FootstepPlanner chidoriPlanner() {
+  return pl::FootstepPlanner(pl::loadFootstepModel("config/chidori_footsteps.yaml"), pl::PlannerParameters{});
+}
+
+// Every material of the scenario known: floor-like ones free, Table IV's two as measured.
+terrain::SafetyCostTable knownCosts(const scenario::Scenario& scene) {
+  terrain::SafetyCostTable costs;
+  for (const auto& [name, material] : scene.materials) costs.set(name, 0.0);
+  costs.set("sponge", 8.59);
+  costs.set("metal_frame", 2.35);
+  return costs;
+}
+
+TEST(PlannedWalks, FlatGroundTwentyGoalsOfTheJskGrid) {
+  const scenario::Scenario scene = planner_scenes::floorOnly(9.0, 9.0, 0.0, 0.0);
+  WalkingRig rig(scene);
+  ASSERT_TRUE(rig.standUp());
+  pl::FootstepPlanner planner = chidoriPlanner();
+  const terrain::TerrainMap map = terrain::rasterizeScenario(scene);
+  const terrain::SafetyCostTable costs = knownCosts(scene);
+  // 20 goals of the grid (x, y in [-3, 3] at 0.5 m, 8 headings), picked with a fixed LCG, each at
+  // least 1 m from the last so that every walk takes steps.
+  planner_scenes::Lcg random{7};
+  WalkFigures total;
+  pl::StancePose last{0.0, 0.0, 0.0};
+  int walked = 0;
+  while (walked < 20) {
+    const pl::StancePose goal{-3.0 + 0.5 * std::floor(13 * random.next()), -3.0 + 0.5 * std::floor(13 * random.next()),
+                              -M_PI + M_PI / 4 * std::floor(8 * random.next())};
+    if (std::hypot(goal.x - last.x, goal.y - last.y) < 1.0) continue;
+    const std::string what = "goal " + std::to_string(walked) + " (" + std::to_string(goal.x) + ", " +
+                             std::to_string(goal.y) + ", " + std::to_string(goal.yaw * 180 / M_PI) + " deg)";
+    const WalkFigures f = planAndWalk(rig, planner, map, costs, goal, what);
+    ASSERT_FALSE(rig.sim().fallen()) << what;
+    total.steps += f.steps;
+    total.worst = std::max(total.worst, f.worst);
+    last = goal;
+    ++walked;
+  }
+  std::cout << "flat: 20 goals, " << total.steps << " steps, worst landing " << total.worst * 1000 << " mm\n";
+}
+
+class PlannedWorld : public ::testing::TestWithParam<const char*> {};
+
+TEST_P(PlannedWorld, CrossesOnTheMetalFrameWithKnownCosts) {
+  const scenario::Scenario scene = scenario::loadScenario(std::string("config/worlds/") + GetParam() + ".yaml");
+  ASSERT_TRUE(scene.goal.has_value());
+  WalkingRig rig(scene);
+  ASSERT_TRUE(rig.standUp());
+  pl::FootstepPlanner planner = chidoriPlanner();
+  const WalkFigures f = planAndWalk(rig, planner, terrain::rasterizeScenario(scene), knownCosts(scene),
+                                    {scene.goal->x, scene.goal->y, scene.goal->yaw}, GetParam());
+  EXPECT_FALSE(rig.sim().fallen());
+  std::cout << GetParam() << ": " << f.steps << " steps, worst landing " << f.worst * 1000 << " mm\n";
+}
+
+INSTANTIATE_TEST_SUITE_P(Paper, PlannedWorld, ::testing::Values("fig6", "fig9"));
+
+TEST(PlannedWalks, FootholdsAtDifferentHeights) {
+  scenario::Scenario scene = planner_scenes::floorOnly(6.0, 3.0, 1.5, 0.0);
+  scene.materials["board"].name = "board";
+  scene.objects.push_back(planner_scenes::box("low", "board", 0.8, 0.0, 0.5, 1.2, 0.05));
+  scene.objects.push_back(planner_scenes::box("high", "board", 1.5, 0.0, 0.5, 1.2, 0.10));
+  scene.objects.push_back(planner_scenes::box("low2", "board", 2.2, 0.0, 0.5, 1.2, 0.05));
+  WalkingRig rig(scene);
+  ASSERT_TRUE(rig.standUp());
+  pl::FootstepPlanner planner = chidoriPlanner();
+  const WalkFigures f =
+      planAndWalk(rig, planner, terrain::rasterizeScenario(scene), knownCosts(scene), {3.0, 0.0, 0.0}, "heights");
+  EXPECT_FALSE(rig.sim().fallen());
+  double highest = 0.0;
+  for (const Landing& l : rig.landings()) highest = std::max(highest, l.truth.translation().z());
+  EXPECT_GT(highest, 0.09) << "the plan never stood on the 0.10 m block";
+  std::cout << "heights: " << f.steps << " steps, worst landing " << f.worst * 1000 << " mm, highest sole "
+            << highest << " m\n";
+}
+
+}  // namespace
+}  // namespace safe_locomotion::walking_test
+
+int main(int argc, char** argv) {
+  ::testing::InitGoogleTest(&argc, argv);
+  return RUN_ALL_TESTS();
+}
