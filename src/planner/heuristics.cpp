@@ -72,33 +72,35 @@ void DijkstraHeuristic::buildLevels(FootstepGraph& graph) {
   lsize_x_ = (fine_x_ + lm_ - 1) / lm_;
   lsize_y_ = (fine_y_ + lm_ - 1) / lm_;
   cell_landing_.assign(static_cast<std::size_t>(lsize_x_) * static_cast<std::size_t>(lsize_y_), kInf);
-  cell_groups_.assign(cell_landing_.size(), 0ull);
-  cell_groups_known_.assign(cell_landing_.size(), 0ull);
+  cell_all_groups_.assign(cell_landing_.size(), 0);
+  group_landing_.assign(cell_landing_.size() * static_cast<std::size_t>(group_count_), std::numeric_limits<float>::quiet_NaN());
   // Levels: the map cells of each coarse cell grouped by their lower bound of the safety cost.
   const float c_max = static_cast<float>(p.max_safety_cost);
   const float w_s = static_cast<float>(p.safety_weight);
   for (int iy = 0; iy < fine_y_; ++iy) {
     for (int ix = 0; ix < fine_x_; ++ix) {
       const std::size_t fine = map.index(ix, iy);
-      // The least safety cost of a usable sole centred here, over all headings (one query where the
-      // window is heading-invariant); the queries fill the graph's foothold cache for the search.
-      // The cheap bound first: above c_max (or too little observed), nothing here is usable; and a
-      // heading that reaches it ends the search over headings.
-      const float cheap = graph.evaluator().costLowerBound(fine, p.min_supported_fraction);
-      if (cheap > c_max) continue;
-      float bound = kInf;
-      const bool invariant = graph.evaluator().headingInvariant(fine);
-      const int headings = invariant ? 1 : p.heading_count;
-      for (int h = 0; h < headings && bound > cheap; ++h) {
-        const Foothold& f = graph.foothold(ix, iy, h);
-        if (f.valid()) bound = std::min(bound, f.safety_cost);
-      }
-      if (std::isinf(bound)) continue;  // no sole centred here is ever usable
+      // The cheap bound first: above c_max (or too little observed), no sole centred here is usable.
+      float bound = graph.evaluator().costLowerBound(fine, p.min_supported_fraction);
+      if (bound > c_max) continue;
       const std::size_t lattice_cell = static_cast<std::size_t>(iy / lm_) * lsize_x_ + ix / lm_;
+      if (graph.evaluator().headingInvariant(fine)) {
+        // Flat and of one label: every heading is usable at exactly that bound, no sole query.
+        cell_all_groups_[lattice_cell] = 1;
+      } else {
+        // Elsewhere (object borders) the least cost of a usable sole over the headings, stopping
+        // at the first that reaches the cheap bound: with the cheap bound alone the rims of the
+        // footholds, where no sole fits, count as landings; the bound from the start then hops
+        // across them and the lattice search settles 3x more nodes (Fig. 6: 260 k instead of 87 k).
+        const float cheap = bound;
+        bound = kInf;
+        for (int h = 0; h < p.heading_count && bound > cheap; ++h) {
+          const Foothold& f = graph.foothold(ix, iy, h);
+          if (f.valid()) bound = std::min(bound, f.safety_cost);
+        }
+        if (std::isinf(bound)) continue;  // no sole centred here is ever usable
+      }
       cell_landing_[lattice_cell] = std::min(cell_landing_[lattice_cell], 1.0f + w_s * bound);
-      // A heading-invariant usable cell makes every heading group usable; else the lattice Dijkstra
-      // checks the node's headings when it reaches it (groupUsable).
-      if (invariant || group_count_ > 64) cell_groups_known_[lattice_cell] = cell_groups_[lattice_cell] = ~0ull;
       const std::size_t c = static_cast<std::size_t>(iy / m_) * size_x_ + ix / m_;
       int level = 0;
       while (level < level_count_[c] && level_cost_[c * kLevels + level] != w_s * bound) ++level;
@@ -277,26 +279,28 @@ void DijkstraHeuristic::boundFromStart(FootstepGraph& graph, const std::array<Fo
   last_start_ = start;
 }
 
-bool DijkstraHeuristic::groupUsable(FootstepGraph& graph, std::size_t cell, int group) {
-  if (group_count_ > 64) return true;  // no mask: every group of a cell with a usable sole counts
-  const std::uint64_t bit = 1ull << group;
-  if ((cell_groups_known_[cell] & bit) == 0) {
-    cell_groups_known_[cell] |= bit;
+float DijkstraHeuristic::landingCost(FootstepGraph& graph, std::size_t cell, int group) {
+  const float bound = cell_landing_[cell];
+  if (std::isinf(bound) || cell_all_groups_[cell]) return bound;
+  float& landing = group_landing_[cell * static_cast<std::size_t>(group_count_) + static_cast<std::size_t>(group)];
+  if (std::isnan(landing)) {
+    // The least 1 + w_s * c_s of the usable soles of the group's headings centred in the cell (the
+    // poses the forward search would land on: cached for it).
+    landing = kInf;
     const int x0 = static_cast<int>(cell % static_cast<std::size_t>(lsize_x_)) * lm_;
     const int y0 = static_cast<int>(cell / static_cast<std::size_t>(lsize_x_)) * lm_;
-    const int headings = graph.parameters().heading_count;
+    const PlannerParameters& p = graph.parameters();
+    const float w_s = static_cast<float>(p.safety_weight);
     for (int iy = y0; iy < std::min(y0 + lm_, fine_y_); ++iy) {
       for (int ix = x0; ix < std::min(x0 + lm_, fine_x_); ++ix) {
-        for (int h = group * heading_group_; h < std::min(headings, (group + 1) * heading_group_); ++h) {
-          if (graph.probe(ix, iy, h).valid()) {
-            cell_groups_[cell] |= bit;
-            return true;
-          }
+        for (int h = group * heading_group_; h < std::min(p.heading_count, (group + 1) * heading_group_); ++h) {
+          const Foothold& f = lm_ == 1 ? graph.foothold(ix, iy, h) : graph.probe(ix, iy, h);
+          if (f.valid()) landing = std::min(landing, 1.0f + w_s * f.safety_cost);
         }
       }
     }
   }
-  return (cell_groups_[cell] & bit) != 0;
+  return landing;
 }
 
 bool DijkstraHeuristic::runLattice(FootstepGraph& graph, double time_budget) {
@@ -335,8 +339,8 @@ bool DijkstraHeuristic::runLattice(FootstepGraph& graph, double time_budget) {
     const std::size_t plane = node / cells;
     const Leg leg = static_cast<Leg>(plane & 1u);
     const int group = static_cast<int>(plane >> 1);
-    const float through = cell_landing_[c] + value;  // a step landing on this node, then its H
-    if (std::isinf(through) || !groupUsable(graph, c, group)) continue;  // no usable sole to land on
+    const float through = landingCost(graph, c, group) + value;  // a step landing on this node, then its H
+    if (std::isinf(through)) continue;  // no usable sole to land on
     const int cx = static_cast<int>(c % static_cast<std::size_t>(width));
     const int cy = static_cast<int>(c / static_cast<std::size_t>(width));
     // Away from the border every predecessor is on the lattice: no bounds checks.

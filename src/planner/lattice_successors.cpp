@@ -50,17 +50,21 @@ LatticeSuccessors::LatticeSuccessors(const FootstepModel& model, double resoluti
       }
     }
   }
-  // Two consecutive steps: leg A from B at heading h, then leg B from A at h + dh.
+  // Two consecutive steps: leg A from B at heading h, then leg B from A at h + dh (squared cell
+  // distances: 2.3 M pairs with 36 headings, one square root at the end).
+  long two_step_squared = 0;
   for (int h = 0; h < heading_count; ++h) {
     for (Leg first : {Leg::kLeft, Leg::kRight}) {
       for (const LatticeStep& a : steps(h, first)) {
         const int h2 = ((h + a.dheading) % heading_count + heading_count) % heading_count;
         for (const LatticeStep& b : steps(h2, otherLeg(first))) {
-          two_step_reach_ = std::max(two_step_reach_, resolution * std::hypot(a.dx + b.dx, a.dy + b.dy));
+          const long x = a.dx + b.dx, y = a.dy + b.dy;
+          two_step_squared = std::max(two_step_squared, x * x + y * y);
         }
       }
     }
   }
+  two_step_reach_ = std::max(two_step_reach_, resolution * std::sqrt(static_cast<double>(two_step_squared)));
 }
 
 }  // namespace safe_locomotion::planner

@@ -148,9 +148,9 @@ class DijkstraHeuristic {
   void boundFromStart(FootstepGraph& graph, const std::array<FootPose2D, 2>& start);
   /// Runs (or resumes) it; false when the budget [s] ran out before its stop.
   bool runLattice(FootstepGraph& graph, double time_budget);
-  /// True when some sole of heading group `group` centred in lattice cell `cell` is usable
-  /// (evaluated once, when first asked).
-  bool groupUsable(FootstepGraph& graph, std::size_t cell, int group);
+  /// The least cost 1 + w_s * c_s of landing with a sole of heading group `group` centred in
+  /// lattice cell `cell` [-]; infinity when none is usable (evaluated once, when first asked).
+  float landingCost(FootstepGraph& graph, std::size_t cell, int group);
   void solve(double reach_radius, const Eigen::Vector2d* goals, int goal_count, float step,
              std::vector<float>* cost_to_go) const;
   double lookup(const std::vector<float>& grid, double x, double y) const;
@@ -183,8 +183,8 @@ class DijkstraHeuristic {
   int heading_group_{1};                  ///< headings per heading group
   int group_count_{12};
   std::vector<float> cell_landing_;       ///< per lattice cell: 1 + w_s * least safety bound; inf: none usable
-  std::vector<std::uint64_t> cell_groups_;  ///< per lattice cell: bit g set when heading group g has a usable sole
-  std::vector<std::uint64_t> cell_groups_known_;  ///< per lattice cell: bit g set once group g was checked
+  std::vector<std::uint8_t> cell_all_groups_;  ///< per lattice cell: 1 when every heading lands at cell_landing_
+  std::vector<float> group_landing_;      ///< per (lattice cell, heading group): landingCost(); NaN until asked
   /// Per (target heading group, swing leg): the coarse steps leading there, as offsets from the
   /// predecessor (whose leg is the other one).
   std::vector<std::vector<CoarseStep>> coarse_predecessors_;
