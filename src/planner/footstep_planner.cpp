@@ -14,6 +14,8 @@ using Clock = std::chrono::steady_clock;
 double seconds(Clock::duration d) { return std::chrono::duration<double>(d).count(); }
 constexpr double kInf = std::numeric_limits<double>::infinity();
 constexpr std::uint64_t kGoalKey = ~0ull;
+/// Longest wall time between two progress callbacks (feedback, and the chance to cancel) [s].
+constexpr double kFeedbackPeriod = 0.02;
 
 bool finite(const FootPose2D& p) { return std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.yaw); }
 
@@ -166,6 +168,8 @@ PlanResult FootstepPlanner::plan(const terrain::TerrainMap& map, const terrain::
       s.time_safety = graph_->safetyTime();
       s.sole_queries = graph_->evaluations();
     }
+    // time_heuristic holds no sole query (those are in time_terrain and time_safety), so the four
+    // parts add up to time_total; the max only absorbs the clock's rounding.
     s.time_search = std::max(0.0, s.time_total - s.time_terrain - s.time_safety - s.time_heuristic);
     return *r;
   };
@@ -192,6 +196,35 @@ PlanResult FootstepPlanner::plan(const terrain::TerrainMap& map, const terrain::
     }
   }
   const double time_limit = request.time_limit > 0.0 ? request.time_limit : parameters_.time_limit;
+  // Cancel, feedback and the deadline are checked at every stage, the heuristic's included: the
+  // progress callback runs at least every kFeedbackPeriod of wall time, and time_limit bounds the
+  // whole call.
+  const Clock::time_point deadline = start_time + std::chrono::duration_cast<Clock::duration>(
+                                                      std::chrono::duration<double>(std::min(time_limit, 1e6)));
+  Clock::time_point next_feedback = start_time + std::chrono::duration_cast<Clock::duration>(
+                                                     std::chrono::duration<double>(kFeedbackPeriod));
+  bool cancelled = false, past_deadline = false;
+  SearchProgress progress_now;
+  const auto interrupted = [&]() {
+    if (cancelled || past_deadline) return true;
+    const Clock::time_point now = Clock::now();
+    if (now > deadline) past_deadline = true;
+    if (progress && now >= next_feedback) {
+      next_feedback = now + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(kFeedbackPeriod));
+      progress_now.elapsed = seconds(now - start_time);
+      if (!progress(progress_now)) cancelled = true;
+    }
+    return cancelled || past_deadline;
+  };
+  // Heuristic time without the sole queries made inside it (they count in time_terrain/time_safety).
+  const auto heuristic_work = [&](const auto& work) {
+    const Clock::time_point t = Clock::now();
+    const double soles = graph_->terrainTime() + graph_->safetyTime();
+    const auto done = work();
+    result.statistics.time_heuristic +=
+        seconds(Clock::now() - t) - (graph_->terrainTime() + graph_->safetyTime() - soles);
+    return done;
+  };
   const std::uint32_t max_expansions = request.max_expansions > 0 ? request.max_expansions : parameters_.max_expansions;
   const std::uint32_t max_steps = std::min<std::uint32_t>(65535u, request.max_steps > 0 ? request.max_steps : parameters_.max_steps);
   PlanStatistics& stats = result.statistics;
@@ -208,11 +241,19 @@ PlanResult FootstepPlanner::plan(const terrain::TerrainMap& map, const terrain::
     return finish(&result);
   }
   if (parameters_.heuristic == HeuristicMode::kDijkstra) {
-    const Clock::time_point t = Clock::now();
     // At most half of the request's time for the coarse-lattice Dijkstra (cut short it stays admissible).
-    dijkstra_.build(graph, goal, {request.start_left, request.start_right},
-                    0.5 * time_limit - seconds(Clock::now() - start_time));
-    stats.time_heuristic = seconds(Clock::now() - t);
+    const bool built = heuristic_work([&] {
+      return dijkstra_.build(graph, goal, {request.start_left, request.start_right},
+                             0.5 * time_limit - seconds(Clock::now() - start_time), interrupted);
+    });
+    if (!built || cancelled || past_deadline) {
+      // Nothing to search with yet (or no time left to): cancelled, or out of time.
+      result.status = cancelled ? PlanStatus::kPreempted : PlanStatus::kTimeout;
+      result.partial = !cancelled;
+      result.message = cancelled ? "planning was cancelled" : "time limit reached while building the heuristic";
+      result.best_distance_to_goal = midDistance(request.start_left, request.start_right, request.goal);
+      return finish(&result);
+    }
   }
 
   nodes_.clear();
@@ -237,7 +278,7 @@ PlanResult FootstepPlanner::plan(const terrain::TerrainMap& map, const terrain::
   }
 
   std::uint32_t goal_node = 0;
-  bool found = false, timed_out = false, expansion_limit = false, depth_limited = false, cancelled = false;
+  bool found = false, timed_out = false, expansion_limit = false, depth_limited = false;
   std::uint32_t best = 0;
   double best_distance = kInf;
   while (!open_.empty()) {
@@ -251,7 +292,12 @@ PlanResult FootstepPlanner::plan(const terrain::TerrainMap& map, const terrain::
       // this f if needed, then expand the node only if its exact h keeps it first (else it goes
       // back with that h).
       if (!dijkstra_.latticeSettled(top.state)) {
-        dijkstra_.extendTo(graph, static_cast<float>(entry.f), 0.5 * time_limit - seconds(Clock::now() - start_time));
+        heuristic_work([&] {
+          dijkstra_.extendTo(graph, static_cast<float>(entry.f), 0.5 * time_limit - seconds(Clock::now() - start_time),
+                             interrupted);
+          return true;
+        });
+        if (cancelled) break;
       }
       bool exact = false;
       const double h = heuristic(top, poseOf(top), poseOf(nodes_[top.parent]), goal, &exact);
@@ -287,15 +333,11 @@ PlanResult FootstepPlanner::plan(const terrain::TerrainMap& map, const terrain::
     }
     // The clock on every expansion but the roots' (a few ns against the ~150 successors of one; with
     // the lattice heuristic a whole plan may take only a dozen expansions).
-    if (!n.root || (stats.expansions & 255u) == 0) {
-      const double elapsed = seconds(Clock::now() - start_time);
-      if (!n.root && elapsed > time_limit) {
-        timed_out = true;
-        break;
-      }
-      if (progress && (stats.expansions & 255u) == 0 &&
-          !progress(SearchProgress{stats.expansions, elapsed, std::isinf(best_distance) ? 0.0 : best_distance})) {
-        cancelled = true;
+    if (!n.root) {
+      progress_now.expansions = stats.expansions;
+      progress_now.best_distance_to_goal = std::isinf(best_distance) ? 0.0 : best_distance;
+      if (interrupted()) {
+        timed_out = past_deadline && !cancelled;
         break;
       }
     }

@@ -42,9 +42,9 @@ bool sameGoal(const GoalStance& a, const GoalStance& b) {
 }
 }  // namespace
 
-void DijkstraHeuristic::buildLevels(FootstepGraph& graph) {
-  levels_graph_ = &graph;
-  levels_stamp_ = graph.terrainStamp();
+bool DijkstraHeuristic::buildLevels(FootstepGraph& graph, const StopCheck& stop) {
+  levels_graph_ = nullptr;  // stale until complete
+  have_goal_ = false;
   const terrain::TerrainMap& map = *graph.map();
   const PlannerParameters& p = graph.parameters();
   m_ = std::max(1, static_cast<int>(std::lround(p.heuristic_resolution / map.resolution())));
@@ -78,6 +78,7 @@ void DijkstraHeuristic::buildLevels(FootstepGraph& graph) {
   const float c_max = static_cast<float>(p.max_safety_cost);
   const float w_s = static_cast<float>(p.safety_weight);
   for (int iy = 0; iy < fine_y_; ++iy) {
+    if (stop && stop()) return false;  // a row: at most a few ms of sole queries
     for (int ix = 0; ix < fine_x_; ++ix) {
       const std::size_t fine = map.index(ix, iy);
       // The cheap bound first: above c_max (or too little observed), no sole centred here is usable.
@@ -129,6 +130,9 @@ void DijkstraHeuristic::buildLevels(FootstepGraph& graph) {
     }
   }
   buildCoarseSteps(graph);
+  levels_graph_ = &graph;
+  levels_stamp_ = graph.terrainStamp();
+  return true;
 }
 
 void DijkstraHeuristic::buildCoarseSteps(const FootstepGraph& graph) {
@@ -303,7 +307,7 @@ float DijkstraHeuristic::landingCost(FootstepGraph& graph, std::size_t cell, int
   return landing;
 }
 
-bool DijkstraHeuristic::runLattice(FootstepGraph& graph, double time_budget) {
+bool DijkstraHeuristic::runLattice(FootstepGraph& graph, double time_budget, const StopCheck& stop) {
   // A* backwards from the goal towards the start feet, keyed by H + hs (consistent), so every node
   // it settles has its exact H. It stops once the frontier's key exceeds the plan's cost (the start
   // nodes' H) by kStopMargin: the nodes of every plan within that margin of the best are settled,
@@ -320,8 +324,9 @@ bool DijkstraHeuristic::runLattice(FootstepGraph& graph, double time_budget) {
       frontier_ = key;
       return true;
     }
-    if ((++pops & 4095u) == 0 &&
-        std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count() > time_budget) {
+    if ((++pops & 1023u) == 0 &&
+        (std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count() > time_budget ||
+         (stop && stop()))) {
       frontier_ = key;  // every node not settled yet has H + hs >= key: still a lower bound
       return false;
     }
@@ -366,17 +371,17 @@ bool DijkstraHeuristic::runLattice(FootstepGraph& graph, double time_budget) {
   return true;
 }
 
-void DijkstraHeuristic::extendTo(FootstepGraph& graph, float key, double time_budget) {
+void DijkstraHeuristic::extendTo(FootstepGraph& graph, float key, double time_budget, const StopCheck& stop) {
   if (lattice_to_go_.empty() || heap_.empty() || key + kStopMargin <= stop_key_) return;
   stop_key_ = key + kStopMargin;
-  lattice_complete_ = runLattice(graph, time_budget);
+  lattice_complete_ = runLattice(graph, time_budget, stop);
 }
 
-void DijkstraHeuristic::build(FootstepGraph& graph, const GoalStance& goal, const std::array<FootPose2D, 2>& start,
-                              double lattice_time_budget) {
+bool DijkstraHeuristic::build(FootstepGraph& graph, const GoalStance& goal, const std::array<FootPose2D, 2>& start,
+                              double lattice_time_budget, const StopCheck& stop) {
   const auto started = std::chrono::steady_clock::now();
   const bool fresh_levels = levels_graph_ != &graph || levels_stamp_ != graph.terrainStamp();
-  if (fresh_levels) buildLevels(graph);
+  if (fresh_levels && !buildLevels(graph, stop)) return false;
   lattice_time_budget -= std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
   const bool lattice = graph.parameters().lattice_resolution > 0.0;
   reused_ = !fresh_levels && have_goal_ && sameGoal(goal, last_goal_);
@@ -387,9 +392,9 @@ void DijkstraHeuristic::build(FootstepGraph& graph, const GoalStance& goal, cons
         boundFromStart(graph, start);
         rebuildHeap();
       }
-      lattice_complete_ = runLattice(graph, lattice_time_budget);
+      lattice_complete_ = runLattice(graph, lattice_time_budget, stop);
     }
-    return;
+    return true;
   }
   tolerance_ = graph.parameters().goal_position_tolerance;
   one_step_reach_ = graph.successors().oneStepReach();
@@ -410,13 +415,14 @@ void DijkstraHeuristic::build(FootstepGraph& graph, const GoalStance& goal, cons
   if (lattice) {
     boundFromStart(graph, start);
     seedLattice(graph, goal);
-    lattice_complete_ = runLattice(graph, lattice_time_budget);
+    lattice_complete_ = runLattice(graph, lattice_time_budget, stop);
   } else {
     lattice_to_go_.clear();  // off: latticeCostToGo() is 0
     lattice_complete_ = true;
   }
   last_goal_ = goal;
   have_goal_ = true;
+  return true;
 }
 
 void DijkstraHeuristic::solve(double reach_radius, const Eigen::Vector2d* goals, int goal_count, float step,

@@ -37,20 +37,29 @@ struct PlaneSums {
 };
 
 /// dst[i] = reduce of src over a window of +-k cells along one axis; `outside` for cells off the map.
+/// Cells at least k from the border take a loop without bounds checks (most of a map).
 template <typename T, typename Reduce>
 void slidingReduce(const std::vector<T>& src, std::vector<T>* dst, int nx, int ny, int k, bool along_x, T outside,
                    Reduce reduce) {
   dst->resize(src.size());
+  const std::ptrdiff_t stride = along_x ? 1 : nx;
   for (int iy = 0; iy < ny; ++iy) {
     for (int ix = 0; ix < nx; ++ix) {
-      T acc = src[static_cast<std::size_t>(iy) * nx + ix];
-      for (int d = -k; d <= k; ++d) {
-        const int jx = along_x ? ix + d : ix;
-        const int jy = along_x ? iy : iy + d;
-        const bool inside = jx >= 0 && jy >= 0 && jx < nx && jy < ny;
-        acc = reduce(acc, inside ? src[static_cast<std::size_t>(jy) * nx + jx] : outside);
+      const std::size_t i = static_cast<std::size_t>(iy) * nx + ix;
+      const int along = along_x ? ix : iy;
+      const int extent = along_x ? nx : ny;
+      T acc = src[i];
+      if (along >= k && along + k < extent) {
+        const T* p = src.data() + static_cast<std::ptrdiff_t>(i) - k * stride;
+        for (int d = 0; d <= 2 * k; ++d, p += stride) acc = reduce(acc, *p);
+      } else {
+        for (int d = -k; d <= k; ++d) {
+          const int j = along + d;
+          acc = reduce(acc, j >= 0 && j < extent ? src[static_cast<std::size_t>(static_cast<std::ptrdiff_t>(i) + d * stride)]
+                                                 : outside);
+        }
       }
-      (*dst)[static_cast<std::size_t>(iy) * nx + ix] = acc;
+      (*dst)[i] = acc;
     }
   }
 }

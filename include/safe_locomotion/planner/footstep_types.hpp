@@ -80,8 +80,9 @@ struct PlanStatistics {
   double time_total{0.0};             ///< [s]
   double time_terrain{0.0};           ///< sole geometry queries [s]
   double time_safety{0.0};            ///< safety-cost lookups under the soles [s]
-  double time_heuristic{0.0};         ///< heuristic precomputation (the Dijkstra grids) [s]
-  double time_search{0.0};            ///< the rest: open/closed lists and successor generation [s]
+  double time_heuristic{0.0};         ///< heuristic precomputation and its extensions, sole queries excluded [s]
+  double time_search{0.0};            ///< the rest: setup, open/closed lists, successor generation [s];
+                                      ///< time_terrain + time_safety + time_heuristic + time_search = time_total
 };
 
 struct PlanResult {

@@ -34,6 +34,7 @@
 
 #include <algorithm>
 #include <array>
+#include <functional>
 #include <limits>
 #include <utility>
 #include <vector>
@@ -42,17 +43,24 @@ namespace safe_locomotion::planner {
 
 class DijkstraHeuristic {
  public:
+  /// Asked every millisecond or so during build() and extendTo(); true stops the work at once
+  /// (cancel, or the request's deadline).
+  using StopCheck = std::function<bool()>;
+
   /// Builds the cost-to-go for `goal` on the graph's current terrain, for a plan from the feet
   /// `start` (left, right), with a budget [s] for the lattice search: when it runs out, the nodes
   /// not settled get a lower bound (still admissible, only looser). The per-cell bounds (which need
   /// sole queries) are kept while the graph's terrain stamp is unchanged, the lattice values while
   /// the goal is also unchanged (a new start only extends the search).
-  void build(FootstepGraph& graph, const GoalStance& goal, const std::array<FootPose2D, 2>& start,
-             double lattice_time_budget = std::numeric_limits<double>::infinity());
+  /// `stop` (when given) interrupts it: false when it did so before the per-cell bounds were
+  /// complete (no heuristic then; the next build() starts them again), true otherwise (a lattice
+  /// search cut short stays admissible, like one whose budget ran out).
+  bool build(FootstepGraph& graph, const GoalStance& goal, const std::array<FootPose2D, 2>& start,
+             double lattice_time_budget = std::numeric_limits<double>::infinity(), const StopCheck& stop = {});
 
   /// Resumes the lattice search until its frontier's key exceeds `key` + the stop margin (or the
   /// budget [s] runs out), so that the states a forward search reaches at f <= key get exact values.
-  void extendTo(FootstepGraph& graph, float key, double time_budget);
+  void extendTo(FootstepGraph& graph, float key, double time_budget, const StopCheck& stop = {});
 
   /// Lower bound of w_s * (sum of the safety costs of the remaining landings) from a foot at (x, y)
   /// [-]; infinity when no chain of landings reaches a goal foot.
@@ -138,7 +146,8 @@ class DijkstraHeuristic {
     return (plane * static_cast<std::size_t>(lsize_y_) + static_cast<std::size_t>(cy)) * static_cast<std::size_t>(lsize_x_) +
            static_cast<std::size_t>(cx);
   }
-  void buildLevels(FootstepGraph& graph);
+  /// False when `stop` interrupted it (the levels are then marked stale).
+  bool buildLevels(FootstepGraph& graph, const StopCheck& stop);
   void buildCoarseSteps(const FootstepGraph& graph);
   /// Starts the lattice search: the nodes that can close the plan, with the closing cost.
   void seedLattice(FootstepGraph& graph, const GoalStance& goal);
@@ -147,7 +156,7 @@ class DijkstraHeuristic {
   /// The bound hs per lattice cell of the cost from `start` to a landing there, and the start's nodes.
   void boundFromStart(FootstepGraph& graph, const std::array<FootPose2D, 2>& start);
   /// Runs (or resumes) it; false when the budget [s] ran out before its stop.
-  bool runLattice(FootstepGraph& graph, double time_budget);
+  bool runLattice(FootstepGraph& graph, double time_budget, const StopCheck& stop);
   /// The least cost 1 + w_s * c_s of landing with a sole of heading group `group` centred in
   /// lattice cell `cell` [-]; infinity when none is usable (evaluated once, when first asked).
   float landingCost(FootstepGraph& graph, std::size_t cell, int group);
