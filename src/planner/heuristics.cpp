@@ -224,7 +224,7 @@ void DijkstraHeuristic::seedLattice(FootstepGraph& graph, const GoalStance& goal
   }
   // The seeds only (a few hundred nodes): no scan of the whole lattice.
   for (const std::size_t node : seeds) {
-    const float key = lattice_to_go_[node] + cell_start_[node % cells];
+    const float key = lattice_to_go_[node] + startBound(node);
     if (!std::isinf(key)) heap_.push_back({key, static_cast<std::uint32_t>(node)});
   }
   std::make_heap(heap_.begin(), heap_.end(), std::greater<>());
@@ -232,11 +232,10 @@ void DijkstraHeuristic::seedLattice(FootstepGraph& graph, const GoalStance& goal
 
 void DijkstraHeuristic::rebuildHeap() {
   // Every node with a tentative value and not settled yet, keyed by H + the bound from the start.
-  const std::size_t cells = static_cast<std::size_t>(lsize_x_) * static_cast<std::size_t>(lsize_y_);
   heap_.clear();
   for (std::size_t node = 0; node < lattice_to_go_.size(); ++node) {
     if (lattice_done_[node] || std::isinf(lattice_to_go_[node])) continue;
-    const float key = lattice_to_go_[node] + cell_start_[node % cells];
+    const float key = lattice_to_go_[node] + startBound(node);
     if (!std::isinf(key)) heap_.push_back({key, static_cast<std::uint32_t>(node)});
   }
   std::make_heap(heap_.begin(), heap_.end(), std::greater<>());
@@ -268,6 +267,30 @@ void DijkstraHeuristic::boundFromStart(FootstepGraph& graph, const std::array<Fo
       const float bound = std::max(0.0f, from_start[node] + 1.0f + level_cost_[node] - seed_landing);
       float& cell = cell_start_[static_cast<std::size_t>(iy / lm_) * lsize_x_ + ix / lm_];
       cell = std::min(cell, bound);
+    }
+  }
+  // Turning: consecutive footholds differ in heading by at most the successor table's largest turn
+  // (the first step from a real, off-lattice start foot by up to half a heading bin more), and each
+  // landing costs >= 1, so a foot at heading h needs at least this many landings: consistent along
+  // the lattice's steps, like the cell bound, and the larger of the two is kept. Without it every
+  // heading of a cell shared the cell's bound, and a goal behind the robot settled 1.6 M nodes.
+  const int headings = graph.parameters().heading_count;
+  turn_start_.assign(static_cast<std::size_t>(group_count_), 0.0f);
+  int max_turn = 0;
+  for (int h = 0; h < headings; ++h) {
+    for (Leg swing : {Leg::kLeft, Leg::kRight}) {
+      for (const LatticeStep& step : graph.successors().steps(h, swing)) max_turn = std::max(max_turn, std::abs(step.dheading));
+    }
+  }
+  if (heading_group_ == 1 && max_turn > 0) {
+    const double bin = 2.0 * M_PI / headings;
+    for (int h = 0; h < headings; ++h) {
+      double fewest = std::numeric_limits<double>::infinity();
+      for (const FootPose2D& foot : start) {
+        const double off = std::abs(wrapAngle(h * bin - foot.yaw)) - 0.5 * bin;
+        fewest = std::min(fewest, off <= 1e-9 ? 0.0 : std::ceil(off / (max_turn * bin) - 1e-9));
+      }
+      turn_start_[static_cast<std::size_t>(h)] = static_cast<float>(fewest);
     }
   }
   // The start feet's own lattice nodes: once one is settled, the search knows the plan's cost.
@@ -316,6 +339,7 @@ bool DijkstraHeuristic::runLattice(FootstepGraph& graph, double time_budget, con
   const std::size_t cells = static_cast<std::size_t>(lsize_x_) * static_cast<std::size_t>(lsize_y_);
   float* const to_go = lattice_to_go_.data();  // not reloaded after every push
   const float* const from_start = cell_start_.data();
+  const float* const turn_start = turn_start_.data();
   const int width = lsize_x_, height = lsize_y_;
   std::size_t pops = 0;
   while (!heap_.empty()) {
@@ -360,7 +384,9 @@ bool DijkstraHeuristic::runLattice(FootstepGraph& graph, double time_budget, con
       const std::size_t from = static_cast<std::size_t>(static_cast<std::int64_t>(node) + step.node_delta);
       if (through < to_go[from]) {
         to_go[from] = through;
-        const float start_bound = from_start[static_cast<std::size_t>(static_cast<std::int64_t>(c) - step.dy * width - step.dx)];
+        const float start_bound =
+            std::max(from_start[static_cast<std::size_t>(static_cast<std::int64_t>(c) - step.dy * width - step.dx)],
+                     turn_start[step.group]);
         if (std::isinf(start_bound)) continue;  // the start cannot reach it: never needed
         heap_.push_back({through + start_bound, static_cast<std::uint32_t>(from)});
         std::push_heap(heap_.begin(), heap_.end(), std::greater<>());

@@ -93,7 +93,7 @@ class DijkstraHeuristic {
       return lattice_to_go_[node];
     }
     // Not settled: H + hs >= the frontier's key (a state the start cannot reach needs no bound).
-    return std::max(0.0f, frontier_ - cell_start_[cy * static_cast<std::size_t>(lsize_x_) + cx]);
+    return std::max(0.0f, frontier_ - startBound(node));
   }
   /// True when the lattice search settled the state (latticeCostToGo() is then exact).
   bool latticeSettled(const LatticeState& state) const {
@@ -148,6 +148,11 @@ class DijkstraHeuristic {
   }
   /// False when `stop` interrupted it (the levels are then marked stale).
   bool buildLevels(FootstepGraph& graph, const StopCheck& stop);
+  /// hs of a lattice node: the larger of its cell's bound and its heading's turning bound [-].
+  float startBound(std::size_t node) const {
+    const std::size_t cells = static_cast<std::size_t>(lsize_x_) * static_cast<std::size_t>(lsize_y_);
+    return std::max(cell_start_[node % cells], turn_start_[node / cells / 2]);
+  }
   void buildCoarseSteps(const FootstepGraph& graph);
   /// Starts the lattice search: the nodes that can close the plan, with the closing cost.
   void seedLattice(FootstepGraph& graph, const GoalStance& goal);
@@ -203,6 +208,7 @@ class DijkstraHeuristic {
   std::size_t settled_count_{0};          ///< set bits of lattice_done_
   std::vector<std::pair<float, std::uint32_t>> heap_;  ///< the search's queue: (H + hs, node), min first
   std::vector<float> cell_start_;         ///< per lattice cell: hs, bound of the cost from the start to land there
+  std::vector<float> turn_start_;         ///< per heading group: landings needed to turn a foot there from the start
   float frontier_{0.0f};                  ///< least key left in the queue when the search stopped
   float stop_key_{std::numeric_limits<float>::infinity()};  ///< the search stops past this key
   static constexpr std::size_t kNoNode = std::numeric_limits<std::size_t>::max();
