@@ -15,7 +15,7 @@ if(CATKIN_ENABLE_TESTING)
     test/terrain/test_terrain_fusion.cpp)
   target_link_libraries(test_terrain ${PROJECT_NAME}_terrain)
   catkin_add_gtest(test_footstep_planner test/planner/test_footstep_model.cpp test/planner/test_footstep_planner.cpp
-    test/planner/test_planner_interrupts.cpp test/planner/test_planner_optimality.cpp
+    test/planner/test_planner_interrupts.cpp test/planner/test_planner_optimality.cpp test/planner/test_swing_clearance.cpp
     WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
   target_link_libraries(test_footstep_planner ${PROJECT_NAME}_planner ${PROJECT_NAME}_scenario)
 endif()

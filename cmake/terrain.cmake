@@ -4,6 +4,7 @@ add_library(${PROJECT_NAME}_terrain
   src/terrain/scenario_rasterizer.cpp
   src/terrain/sole_evaluator.cpp
   src/terrain/sole_footprint.cpp
+  src/terrain/swing_corridor.cpp
   src/terrain/terrain_fusion.cpp
   src/terrain/terrain_map.cpp
 )

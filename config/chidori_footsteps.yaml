@@ -27,3 +27,12 @@ successors:
   dx: [-0.15, -0.05, 0.0, 0.05, 0.10, 0.15, 0.20, 0.25, 0.30]   # [m]
   lateral: [0.16, 0.20, 0.24, 0.28]                              # [m]
   turn_deg: [-20, -10, 0, 10, 20]                                # [deg]
+
+# Swing clearance: a step is walked only if its swing sole clears the terrain along the straight
+# path from its start to its target (the swept sole) by `clearance` with an apex at most `max_apex`
+# above the higher of the two footholds; each planned footstep carries the apex it needs
+# (Footstep.swing_height), at least `min_apex`.
+swing:
+  max_apex: 0.15      # highest swing apex the walking controller can do [m]
+  min_apex: 0.05      # apex when nothing is in the way: the walking controller's default swing_height [m]
+  clearance: 0.03     # margin above the terrain along the swing corridor [m]

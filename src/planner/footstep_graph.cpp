@@ -43,6 +43,7 @@ void FootstepGraph::setTerrain(const terrain::TerrainMap* map, const terrain::Sa
   if (same) {
     map_ = map;  // possibly a copy of the same content
     evaluator_->setMap(map);
+    corridor_.setMap(map);
     return;
   }
   if (!footprints_ || std::abs(map->resolution() - resolution_) > 1e-12) {
@@ -54,6 +55,7 @@ void FootstepGraph::setTerrain(const terrain::TerrainMap* map, const terrain::Sa
   map_ = map;
   evaluator_->setMap(map);
   evaluator_->setCosts(costs);
+  corridor_.setMap(map);
   cache_index_.assign(map->cellCount() * static_cast<std::size_t>(parameters_.heading_count), kNotCached);
   cache_.clear();
   cached_version_ = map->version();
@@ -113,6 +115,12 @@ bool FootstepGraph::snap(const FootPose2D& pose, Leg leg, LatticeState* state) c
   state->heading = static_cast<int>(((k % h) + h) % h);
   state->leg = leg;
   return true;
+}
+
+double FootstepGraph::swingApex(const FootPose2D& from, float z_from, const FootPose2D& to, float z_to) const {
+  const double top = corridor_.highest(from.x, from.y, from.yaw, to.x, to.y, to.yaw);
+  const double need = top - std::max(z_from, z_to) + model_.swing.clearance;
+  return std::max(model_.swing.min_apex, need);
 }
 
 GoalStance FootstepGraph::goalStance(const StancePose& goal) const {

@@ -99,6 +99,11 @@ std::string validate(const FootstepModel& m) {
   const auto positive = [](double v) { return std::isfinite(v) && v > 0.0; };
   const auto non_negative = [](double v) { return std::isfinite(v) && v >= 0.0; };
   if (!positive(m.sole.length) || !positive(m.sole.width)) return "sole length and width must be > 0 [m]";
+  const SwingLimits& w = m.swing;
+  if (!(std::isfinite(w.max_apex) && std::isfinite(w.min_apex) && w.min_apex >= 0.0 && w.min_apex <= w.max_apex)) {
+    return "swing: need 0 <= min_apex <= max_apex, finite [m]";
+  }
+  if (!std::isfinite(w.clearance) || w.clearance < 0.0) return "swing: clearance must be finite and >= 0 [m]";
   const StepLimits& l = m.limits;
   if (!positive(l.max_forward) || !non_negative(l.max_backward)) return "need max_forward > 0 and max_backward >= 0 [m]";
   if (!positive(l.min_lateral) || !std::isfinite(l.max_lateral) || l.max_lateral < l.min_lateral) {
@@ -148,6 +153,13 @@ FootstepModel parseFootstepModel(const std::string& yaml_text, const std::string
   model.limits.max_step_up = required(limits, "max_step_up", lw);
   model.limits.max_step_down = required(limits, "max_step_down", lw);
   model.limits.min_sole_gap = limits["min_sole_gap"] ? required(limits, "min_sole_gap", lw) : 0.0;
+  // Swing clearance (optional section; absent keys keep their defaults).
+  if (const YAML::Node swing = root["swing"]) {
+    const std::string ww = source_name + ": swing";
+    if (swing["max_apex"]) model.swing.max_apex = required(swing, "max_apex", ww);
+    if (swing["min_apex"]) model.swing.min_apex = required(swing, "min_apex", ww);
+    if (swing["clearance"]) model.swing.clearance = required(swing, "clearance", ww);
+  }
   const YAML::Node successors = root["successors"];
   if (!successors) throw std::runtime_error(source_name + ": missing key 'successors'");
   const std::string sw = source_name + ": successors";

@@ -320,6 +320,8 @@ PlanResult FootstepPlanner::plan(const terrain::TerrainMap& map, const terrain::
     ++stats.expansions;
     const FootPose2D pose = poseOf(n);
     const FootPose2D other = n.root ? start_feet[static_cast<std::size_t>(otherLeg(n.state.leg))] : poseOf(nodes_[n.parent]);
+    // The swing foot of every successor starts where `other` stands (the roots are nodes 0 and 1).
+    const float other_z = n.root ? nodes_[static_cast<std::size_t>(otherLeg(n.state.leg))].z : nodes_[n.parent].z;
     if (!n.root) {
       const double d = midDistance(pose, other, request.goal);
       if (d < best_distance || (d == best_distance && n.g < nodes_[best].g)) {
@@ -381,12 +383,14 @@ PlanResult FootstepPlanner::plan(const terrain::TerrainMap& map, const terrain::
     };
     LatticeState closing;
     double closing_cost;
-    if (graph.closingStep(goal, pose, n.state.leg, n.z, &closing, &closing_cost)) {
+    if (graph.closingStep(goal, pose, n.state.leg, n.z, &closing, &closing_cost) &&
+        graph.swingClear(other, other_z, graph.pose(closing), graph.foothold(closing.ix, closing.iy, closing.heading).z)) {
       // One goal node per closing leg, so that its state is always the leg it closes with.
       relax(closing, kGoalKey - static_cast<std::uint64_t>(closing.leg),
             graph.foothold(closing.ix, closing.iy, closing.heading).z, closing_cost, true);
     }
     const auto visit = [&](const LatticeState& state, const Foothold& f, double cost) {
+      if (!graph.swingClear(other, other_z, graph.pose(state), f.z)) return;  // the swing cannot clear the terrain
       relax(state, state.key(), f.z, cost, false);
     };
     if (n.root) {
@@ -454,6 +458,9 @@ void FootstepPlanner::buildPlan(std::uint32_t last, PlanResult* result) {
   const terrain::TerrainMap& map = *graph_->map();
   result->full_plan.clear();
   result->first_unknown_index = -1;
+  // Where each foot stands before its next swing: the start feet (nodes 0 and 1), then its steps.
+  FootPose2D foot[2] = {start_feet_[0], start_feet_[1]};
+  float foot_z[2] = {nodes_[0].z, nodes_[1].z};
   for (const std::uint32_t i : chain) {
     const Node& n = nodes_[i];
     const Foothold& f = graph_->foothold(n.state.ix, n.state.iy, n.state.heading);
@@ -466,6 +473,10 @@ void FootstepPlanner::buildPlan(std::uint32_t last, PlanResult* result) {
     step.safety_cost = f.safety_cost;
     step.known = f.known;
     step.supported_fraction = f.supported_fraction;
+    const auto leg = static_cast<std::size_t>(n.state.leg);
+    step.swing_height = graph_->swingApex(foot[leg], foot_z[leg], step.pose, f.z);
+    foot[leg] = step.pose;
+    foot_z[leg] = f.z;
     if (!step.known && result->first_unknown_index < 0) {
       result->first_unknown_index = static_cast<int>(result->full_plan.size());
     }

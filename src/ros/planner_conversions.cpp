@@ -28,6 +28,7 @@ safe_locomotion::Footstep toMsg(const planner::PlannedFootstep& step, const terr
   out.material = step.material;
   out.safety_cost = step.safety_cost;
   out.known = step.known;
+  out.swing_height = step.swing_height;
   return out;
 }
 

@@ -268,9 +268,9 @@ TEST(FootstepPlannerNode, ActionGivesTheServiceResultWithFeedback) {
   EXPECT_EQ(result->status.code, by_service.status.code) << result->status.message;
   EXPECT_EQ(result->full_plan.footsteps.size(), by_service.full_plan.footsteps.size());
   EXPECT_EQ(result->first_unknown_index, by_service.first_unknown_index);
-  // Feedback comes every 256 expansions.
-  if (result->statistics.expansions >= 1024) {
-    EXPECT_GT(feedback.load(), 0) << result->statistics.expansions << " expansions";
+  // Feedback comes every 20 ms of planning, the heuristic's included.
+  if (result->statistics.time_total >= 0.1) {
+    EXPECT_GT(feedback.load(), 0) << result->statistics.time_total << " s";
   }
 
   // A bad goal aborts the action with the status in the result.
@@ -279,6 +279,49 @@ TEST(FootstepPlannerNode, ActionGivesTheServiceResultWithFeedback) {
   ASSERT_TRUE(client.waitForResult(ros::Duration(10.0)));
   EXPECT_EQ(client.getState(), actionlib::SimpleClientGoalState::ABORTED);
   EXPECT_EQ(client.getResult()->status.code, Status::UNKNOWN_FRAME);
+}
+
+// A cold plan (a goal not planned for before: the heuristic's lattice search starts afresh) sends
+// feedback while the heuristic is built, and a cancel ends it within 0.1 s.
+TEST(FootstepPlannerNode, CancelDuringAColdPlanIsHonouredWithin100ms) {
+  actionlib::SimpleActionClient<safe_locomotion::PlanFootstepsAction> client("/footstep_planner/plan_footsteps", true);
+  ASSERT_TRUE(client.waitForServer(ros::Duration(20.0)));
+  const PlanFootsteps::Request r = request(3.1, -1.1);
+  safe_locomotion::PlanFootstepsGoal goal;
+  goal.use_current_start = false;
+  goal.start = r.start;
+  goal.goal = r.goal;
+  goal.goal.pose.orientation.z = std::sin(0.25 * M_PI);  // heading +y: the plan turns, too
+  goal.goal.pose.orientation.w = std::cos(0.25 * M_PI);
+  goal.time_limit = 30.0;
+  goal.max_expansions = r.max_expansions;
+  std::atomic<int> feedback{0};
+  client.sendGoal(goal, {}, {}, [&](const safe_locomotion::PlanFootstepsFeedbackConstPtr&) { ++feedback; });
+  const ros::WallTime sent = ros::WallTime::now();
+  while (feedback.load() == 0 && (ros::WallTime::now() - sent).toSec() < 10.0) waitFor(0.001);
+  ASSERT_GT(feedback.load(), 0) << "no feedback within 10 s of a cold plan";
+  const ros::WallTime cancelled = ros::WallTime::now();
+  client.cancelGoal();
+  ASSERT_TRUE(client.waitForResult(ros::Duration(5.0)));
+  const double latency = (ros::WallTime::now() - cancelled).toSec();
+  EXPECT_EQ(client.getState(), actionlib::SimpleClientGoalState::PREEMPTED)
+      << "cancelled " << (cancelled - sent).toSec() << " s after the goal was sent";
+  EXPECT_LE(latency, 0.1);
+  EXPECT_EQ(client.getResult()->status.code, Status::PREEMPTED) << client.getResult()->status.message;
+}
+
+// time_limit bounds the whole request, the heuristic's lattice search for a new goal included.
+TEST(FootstepPlannerNode, TimeLimitBoundsAColdPlan) {
+  PlanFootsteps::Request r = request(3.1, 1.1);
+  r.time_limit = 0.05;
+  const ros::WallTime start = ros::WallTime::now();
+  const PlanFootsteps::Response response = call(r);
+  const double wall = (ros::WallTime::now() - start).toSec();
+  EXPECT_TRUE(response.status.code == Status::OK || response.status.code == Status::PARTIAL_PLAN ||
+              response.status.code == Status::TIMEOUT)
+      << describe(response);
+  EXPECT_LE(response.statistics.time_total, r.time_limit + 0.02);
+  EXPECT_LE(wall, r.time_limit + 0.15);  // the service round trip on top
 }
 
 // Runs last (it changes the map): a labelled cloud in "odom" turns the goal area into a steep ramp.

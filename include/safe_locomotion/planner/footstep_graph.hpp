@@ -17,6 +17,7 @@
 #include "safe_locomotion/planner/planner_parameters.hpp"
 #include "safe_locomotion/terrain/safety_cost_table.hpp"
 #include "safe_locomotion/terrain/sole_evaluator.hpp"
+#include "safe_locomotion/terrain/swing_corridor.hpp"
 #include "safe_locomotion/terrain/terrain_map.hpp"
 
 #include <cstdint>
@@ -126,6 +127,18 @@ class FootstepGraph {
   template <typename Visit>
   void forEachStartSuccessor(const FootPose2D& stance, Leg stance_leg, float z_from, Visit&& visit);
 
+  /// Swing apex [m] a step needs, above the higher of its footholds: the swing sole goes from
+  /// `from` (height z_from) to `to` (z_to) over the terrain of the corridor between, plus the
+  /// model's clearance, at least min_apex. Above swing.max_apex the step cannot be walked.
+  double swingApex(const FootPose2D& from, float z_from, const FootPose2D& to, float z_to) const;
+  /// True when a step's swing clears the terrain within swing.max_apex; no corridor query when
+  /// even the map's highest cell leaves room (most steps on most maps).
+  bool swingClear(const FootPose2D& from, float z_from, const FootPose2D& to, float z_to) const {
+    const double base = std::max(z_from, z_to);
+    if (corridor_.mapTop() - base + model_.swing.clearance <= model_.swing.max_apex) return true;
+    return swingApex(from, z_from, to, z_to) <= model_.swing.max_apex + 1e-9;
+  }
+
   /// Goal stance for a goal mid-point pose.
   GoalStance goalStance(const StancePose& goal) const;
   /// True when a foot of `leg` at `pose` is within tolerance of its goal foot.
@@ -165,6 +178,7 @@ class FootstepGraph {
   std::unique_ptr<terrain::SoleFootprintTable> footprints_;
   std::unique_ptr<terrain::SoleEvaluator> evaluator_;
   std::unique_ptr<LatticeSuccessors> successors_;
+  terrain::SwingCorridor corridor_{model_.sole};
   std::uint64_t cached_version_{0};
   std::map<std::string, double> cached_costs_;
   std::uint64_t stamp_{0};

@@ -26,6 +26,13 @@ struct StepLimits {
   double min_sole_gap{0.0};    ///< the two soles' rectangles keep at least this distance [m]
 };
 
+/// What the walking controller's swing can clear (config/chidori_footsteps.yaml, `swing`).
+struct SwingLimits {
+  double max_apex{0.15};   ///< highest swing apex above the higher of a step's two footholds [m]
+  double min_apex{0.05};   ///< apex asked for when nothing is in the way (the controller's default) [m]
+  double clearance{0.03};  ///< margin kept above the terrain along the swing corridor [m]
+};
+
 /// A nominal step, in the mirrored stance frame.
 struct StepOffset {
   double dx{0.0};       ///< forward [m]
@@ -38,6 +45,7 @@ struct FootstepModel {
   StepLimits limits;
   double nominal_separation{0.20};     ///< foot centre separation of a standing stance [m]
   std::vector<StepOffset> successors;  ///< nominal successor set
+  SwingLimits swing;                   ///< swing clearance
 };
 
 /// Empty string when valid (positive sizes, ordered limits, successors inside the limits), else why.

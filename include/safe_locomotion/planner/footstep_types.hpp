@@ -57,6 +57,9 @@ struct PlannedFootstep {
   double safety_cost{0.0};            ///< c_s the planner used [-]; the unknown cost when unknown
   bool known{true};                   ///< false: the material's cost is unknown
   double supported_fraction{1.0};     ///< [0, 1]
+  /// Swing apex above the higher of the step's two footholds [m]: the terrain along the swing
+  /// corridor plus the model's clearance, at least its min_apex.
+  double swing_height{0.0};
 };
 
 struct PlanRequest {

@@ -1,0 +1,44 @@
+// The terrain a swing sole passes over: the highest surface along the straight path of a sole from
+// one pose to another, for the planner's swing clearance. ROS-free.
+//
+// The swept sole is covered by squares of half the sole width around points on the sole's long
+// axis, sampled at most a cell apart along the path and along the axis: the sole's whole width and
+// length, its corners rounded by at most (sqrt(2) - 1) x half the width. The squares come from a
+// per-map max filter of the heights (rebuilt when the map's version changes), so one query is a
+// few dozen look-ups. Unobserved cells count as nothing to clear.
+#pragma once
+
+#include "safe_locomotion/terrain/sole_footprint.hpp"
+#include "safe_locomotion/terrain/terrain_map.hpp"
+
+#include <cstdint>
+#include <limits>
+#include <vector>
+
+namespace safe_locomotion::terrain {
+
+class SwingCorridor {
+ public:
+  explicit SwingCorridor(const SoleShape& sole) : sole_(sole) {}
+
+  /// Uses `map` (kept by pointer; it must outlive the corridor or the next setMap); the max filter
+  /// is rebuilt when the map or its version changed.
+  void setMap(const TerrainMap* map);
+
+  /// Highest terrain [m] under a sole moving in a straight line from (x0, y0, yaw0) to (x1, y1,
+  /// yaw1) [m, rad], both ends included; -infinity where nothing under it is observed.
+  float highest(double x0, double y0, double yaw0, double x1, double y1, double yaw1) const;
+
+  /// Highest observed cell of the whole map [m] (-infinity when none): a bound for every corridor.
+  float mapTop() const { return map_top_; }
+
+ private:
+  SoleShape sole_;
+  const TerrainMap* map_{nullptr};
+  std::uint64_t version_{0};
+  int radius_{0};                      ///< half-size of the squares [cells]
+  std::vector<float> top_;             ///< per cell: highest observed cell within radius_ cells (-inf: none)
+  float map_top_{-std::numeric_limits<float>::infinity()};
+};
+
+}  // namespace safe_locomotion::terrain
