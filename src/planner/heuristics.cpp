@@ -85,9 +85,14 @@ bool DijkstraHeuristic::buildLevels(FootstepGraph& graph, const StopCheck& stop)
       float bound = graph.evaluator().costLowerBound(fine, p.min_supported_fraction);
       if (bound > c_max) continue;
       const std::size_t lattice_cell = static_cast<std::size_t>(iy / lm_) * lsize_x_ + ix / lm_;
+      const int border = graph.evaluator().footprints().radiusCells();
       if (graph.evaluator().headingInvariant(fine)) {
         // Flat and of one label: every heading is usable at exactly that bound, no sole query.
         cell_all_groups_[lattice_cell] = 1;
+      } else if (ix < border || iy < border || ix >= fine_x_ - border || iy >= fine_y_ - border) {
+        // The sole window leaves the map: keep the cheap bound (a ring a sole wide, where soles are
+        // mostly unsupported at most headings; 60 k sole queries per cold plan on a 7 m floor).
+        // landingCost evaluates the headings if the lattice search gets there.
       } else {
         // Elsewhere (object borders) the least cost of a usable sole over the headings, stopping
         // at the first that reaches the cheap bound: with the cheap bound alone the rims of the

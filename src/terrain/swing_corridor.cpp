@@ -40,6 +40,33 @@ void SwingCorridor::setMap(const TerrainMap* map) {
   std::vector<float> along_x;
   slidingMax(heights, &along_x, map->sizeX(), map->sizeY(), radius_, true);
   slidingMax(along_x, &top_, map->sizeX(), map->sizeY(), radius_, false);
+  blocks_x_ = (map->sizeX() + kBlock - 1) / kBlock;
+  blocks_y_ = (map->sizeY() + kBlock - 1) / kBlock;
+  block_top_.assign(static_cast<std::size_t>(blocks_x_) * static_cast<std::size_t>(blocks_y_), kNone);
+  for (int iy = 0; iy < map->sizeY(); ++iy) {
+    for (int ix = 0; ix < map->sizeX(); ++ix) {
+      float& block = block_top_[static_cast<std::size_t>(iy / kBlock) * blocks_x_ + ix / kBlock];
+      block = std::max(block, top_[map->index(ix, iy)]);
+    }
+  }
+}
+
+float SwingCorridor::roughTop(double x0, double y0, double x1, double y1) const {
+  if (map_ == nullptr || top_.empty()) return kNone;
+  // The axis points lie within half the sole length of the path; top_ covers the width.
+  const double reach = 0.5 * sole_.length;
+  const Eigen::Vector2d& origin = map_->geometry().origin;
+  const double block = kBlock * map_->resolution();
+  const auto index = [&](double v, double o, int count) {
+    return std::clamp(static_cast<int>(std::floor((v - o) / block)), 0, count - 1);
+  };
+  const int bx0 = index(std::min(x0, x1) - reach, origin.x(), blocks_x_), bx1 = index(std::max(x0, x1) + reach, origin.x(), blocks_x_);
+  const int by0 = index(std::min(y0, y1) - reach, origin.y(), blocks_y_), by1 = index(std::max(y0, y1) + reach, origin.y(), blocks_y_);
+  float top = kNone;
+  for (int by = by0; by <= by1; ++by) {
+    for (int bx = bx0; bx <= bx1; ++bx) top = std::max(top, block_top_[static_cast<std::size_t>(by) * blocks_x_ + bx]);
+  }
+  return top;
 }
 
 float SwingCorridor::highest(double x0, double y0, double yaw0, double x1, double y1, double yaw1) const {

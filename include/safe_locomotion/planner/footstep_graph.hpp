@@ -132,10 +132,12 @@ class FootstepGraph {
   /// model's clearance, at least min_apex. Above swing.max_apex the step cannot be walked.
   double swingApex(const FootPose2D& from, float z_from, const FootPose2D& to, float z_to) const;
   /// True when a step's swing clears the terrain within swing.max_apex; no corridor query when
-  /// even the map's highest cell leaves room (most steps on most maps).
+  /// the map's highest cell, or the highest of the blocks around the step, leaves room (most steps
+  /// on most maps).
   bool swingClear(const FootPose2D& from, float z_from, const FootPose2D& to, float z_to) const {
     const double base = std::max(z_from, z_to);
-    if (corridor_.mapTop() - base + model_.swing.clearance <= model_.swing.max_apex) return true;
+    const double room = model_.swing.max_apex - model_.swing.clearance + base;  // highest terrain allowed
+    if (corridor_.mapTop() <= room || corridor_.roughTop(from.x, from.y, to.x, to.y) <= room) return true;
     return swingApex(from, z_from, to, z_to) <= model_.swing.max_apex + 1e-9;
   }
 

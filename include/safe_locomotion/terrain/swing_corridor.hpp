@@ -32,12 +32,20 @@ class SwingCorridor {
   /// Highest observed cell of the whole map [m] (-infinity when none): a bound for every corridor.
   float mapTop() const { return map_top_; }
 
+  /// A quick upper bound of highest() for the same two poses [m]: the highest cell of the blocks
+  /// (kBlock x kBlock cells of the max filter) that the corridor's bounding box touches.
+  float roughTop(double x0, double y0, double x1, double y1) const;
+
  private:
   SoleShape sole_;
   const TerrainMap* map_{nullptr};
   std::uint64_t version_{0};
   int radius_{0};                      ///< half-size of the squares [cells]
   std::vector<float> top_;             ///< per cell: highest observed cell within radius_ cells (-inf: none)
+  static constexpr int kBlock = 8;
+  int blocks_x_{0};
+  int blocks_y_{0};
+  std::vector<float> block_top_;       ///< per block of kBlock x kBlock cells: the highest top_
   float map_top_{-std::numeric_limits<float>::infinity()};
 };
 
