@@ -350,6 +350,9 @@ PlanResult FootstepPlanner::plan(const terrain::TerrainMap& map, const terrain::
     const auto relax = [&](const LatticeState& state, std::uint64_t key, float z, double cost, bool is_goal) {
       ++stats.generated;
       const double g = n.g + cost;
+      // A node already reached at least as cheaply needs neither h nor the swing check.
+      if (const std::uint32_t* known = node_index_.find(key); known != nullptr && g >= nodes_[*known].g - 1e-9) return;
+      if (!graph.swingClear(other, other_z, graph.pose(state), z)) return;  // the swing cannot clear the terrain
       double h = 0.0;
       bool exact = true;
       if (!is_goal) {
@@ -383,14 +386,12 @@ PlanResult FootstepPlanner::plan(const terrain::TerrainMap& map, const terrain::
     };
     LatticeState closing;
     double closing_cost;
-    if (graph.closingStep(goal, pose, n.state.leg, n.z, &closing, &closing_cost) &&
-        graph.swingClear(other, other_z, graph.pose(closing), graph.foothold(closing.ix, closing.iy, closing.heading).z)) {
+    if (graph.closingStep(goal, pose, n.state.leg, n.z, &closing, &closing_cost)) {
       // One goal node per closing leg, so that its state is always the leg it closes with.
       relax(closing, kGoalKey - static_cast<std::uint64_t>(closing.leg),
             graph.foothold(closing.ix, closing.iy, closing.heading).z, closing_cost, true);
     }
     const auto visit = [&](const LatticeState& state, const Foothold& f, double cost) {
-      if (!graph.swingClear(other, other_z, graph.pose(state), f.z)) return;  // the swing cannot clear the terrain
       relax(state, state.key(), f.z, cost, false);
     };
     if (n.root) {
