@@ -28,6 +28,6 @@ goal_position_tolerance: 0.05  # [m]
 goal_yaw_tolerance: 0.2        # [rad]
 
 # --- limits per request (a request's 0 means these) ---
-time_limit: 1.0             # [s]
+time_limit: 1.0             # [s]; bounds the whole request, the heuristic included (half of it at most for its lattice search)
 max_expansions: 200000
 max_steps: 100

@@ -73,7 +73,8 @@ bool DijkstraHeuristic::buildLevels(FootstepGraph& graph, const StopCheck& stop)
   lsize_y_ = (fine_y_ + lm_ - 1) / lm_;
   cell_landing_.assign(static_cast<std::size_t>(lsize_x_) * static_cast<std::size_t>(lsize_y_), kInf);
   cell_all_groups_.assign(cell_landing_.size(), 0);
-  group_landing_.assign(cell_landing_.size() * static_cast<std::size_t>(group_count_), std::numeric_limits<float>::quiet_NaN());
+  group_block_.assign(cell_landing_.size(), kNoBlock);
+  group_landing_.clear();
   // Levels: the map cells of each coarse cell grouped by their lower bound of the safety cost.
   const float c_max = static_cast<float>(p.max_safety_cost);
   const float w_s = static_cast<float>(p.safety_weight);
@@ -85,14 +86,9 @@ bool DijkstraHeuristic::buildLevels(FootstepGraph& graph, const StopCheck& stop)
       float bound = graph.evaluator().costLowerBound(fine, p.min_supported_fraction);
       if (bound > c_max) continue;
       const std::size_t lattice_cell = static_cast<std::size_t>(iy / lm_) * lsize_x_ + ix / lm_;
-      const int border = graph.evaluator().footprints().radiusCells();
       if (graph.evaluator().headingInvariant(fine)) {
         // Flat and of one label: every heading is usable at exactly that bound, no sole query.
         cell_all_groups_[lattice_cell] = 1;
-      } else if (ix < border || iy < border || ix >= fine_x_ - border || iy >= fine_y_ - border) {
-        // The sole window leaves the map: keep the cheap bound (a ring a sole wide, where soles are
-        // mostly unsupported at most headings; 60 k sole queries per cold plan on a 7 m floor).
-        // landingCost evaluates the headings if the lattice search gets there.
       } else {
         // Elsewhere (object borders) the least cost of a usable sole over the headings, stopping
         // at the first that reaches the cheap bound: with the cheap bound alone the rims of the
@@ -314,7 +310,14 @@ void DijkstraHeuristic::boundFromStart(FootstepGraph& graph, const std::array<Fo
 float DijkstraHeuristic::landingCost(FootstepGraph& graph, std::size_t cell, int group) {
   const float bound = cell_landing_[cell];
   if (std::isinf(bound) || cell_all_groups_[cell]) return bound;
-  float& landing = group_landing_[cell * static_cast<std::size_t>(group_count_) + static_cast<std::size_t>(group)];
+  // A block of group_count_ values per cell, allocated when the cell is first asked (most cells
+  // are flat or never reached: a dense array was 23 MB on the 8 m map).
+  std::uint32_t& block = group_block_[cell];
+  if (block == kNoBlock) {
+    block = static_cast<std::uint32_t>(group_landing_.size() / static_cast<std::size_t>(group_count_));
+    group_landing_.resize(group_landing_.size() + static_cast<std::size_t>(group_count_), std::numeric_limits<float>::quiet_NaN());
+  }
+  float& landing = group_landing_[block * static_cast<std::size_t>(group_count_) + static_cast<std::size_t>(group)];
   if (std::isnan(landing)) {
     // The least 1 + w_s * c_s of the usable soles of the group's headings centred in the cell (the
     // poses the forward search would land on: cached for it).

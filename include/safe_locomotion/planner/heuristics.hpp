@@ -198,7 +198,9 @@ class DijkstraHeuristic {
   int group_count_{12};
   std::vector<float> cell_landing_;       ///< per lattice cell: 1 + w_s * least safety bound; inf: none usable
   std::vector<std::uint8_t> cell_all_groups_;  ///< per lattice cell: 1 when every heading lands at cell_landing_
-  std::vector<float> group_landing_;      ///< per (lattice cell, heading group): landingCost(); NaN until asked
+  std::vector<std::uint32_t> group_block_;  ///< per lattice cell: its block in group_landing_; kNoBlock until asked
+  std::vector<float> group_landing_;      ///< per block, per heading group: landingCost(); NaN until asked
+  static constexpr std::uint32_t kNoBlock = 0xFFFFFFFFu;
   /// Per (target heading group, swing leg): the coarse steps leading there, as offsets from the
   /// predecessor (whose leg is the other one).
   std::vector<std::vector<CoarseStep>> coarse_predecessors_;
