@@ -42,9 +42,9 @@ bool sameGoal(const GoalStance& a, const GoalStance& b) {
 }
 }  // namespace
 
-void DijkstraHeuristic::buildLevels(FootstepGraph& graph) {
-  levels_graph_ = &graph;
-  levels_stamp_ = graph.terrainStamp();
+bool DijkstraHeuristic::buildLevels(FootstepGraph& graph, const StopCheck& stop) {
+  levels_graph_ = nullptr;  // stale until complete
+  have_goal_ = false;
   const terrain::TerrainMap& map = *graph.map();
   const PlannerParameters& p = graph.parameters();
   m_ = std::max(1, static_cast<int>(std::lround(p.heuristic_resolution / map.resolution())));
@@ -72,33 +72,37 @@ void DijkstraHeuristic::buildLevels(FootstepGraph& graph) {
   lsize_x_ = (fine_x_ + lm_ - 1) / lm_;
   lsize_y_ = (fine_y_ + lm_ - 1) / lm_;
   cell_landing_.assign(static_cast<std::size_t>(lsize_x_) * static_cast<std::size_t>(lsize_y_), kInf);
-  cell_groups_.assign(cell_landing_.size(), 0ull);
-  cell_groups_known_.assign(cell_landing_.size(), 0ull);
+  cell_all_groups_.assign(cell_landing_.size(), 0);
+  group_block_.assign(cell_landing_.size(), kNoBlock);
+  group_landing_.clear();
   // Levels: the map cells of each coarse cell grouped by their lower bound of the safety cost.
   const float c_max = static_cast<float>(p.max_safety_cost);
   const float w_s = static_cast<float>(p.safety_weight);
   for (int iy = 0; iy < fine_y_; ++iy) {
+    if (stop && stop()) return false;  // a row: at most a few ms of sole queries
     for (int ix = 0; ix < fine_x_; ++ix) {
       const std::size_t fine = map.index(ix, iy);
-      // The least safety cost of a usable sole centred here, over all headings (one query where the
-      // window is heading-invariant); the queries fill the graph's foothold cache for the search.
-      // The cheap bound first: above c_max (or too little observed), nothing here is usable; and a
-      // heading that reaches it ends the search over headings.
-      const float cheap = graph.evaluator().costLowerBound(fine, p.min_supported_fraction);
-      if (cheap > c_max) continue;
-      float bound = kInf;
-      const bool invariant = graph.evaluator().headingInvariant(fine);
-      const int headings = invariant ? 1 : p.heading_count;
-      for (int h = 0; h < headings && bound > cheap; ++h) {
-        const Foothold& f = graph.foothold(ix, iy, h);
-        if (f.valid()) bound = std::min(bound, f.safety_cost);
-      }
-      if (std::isinf(bound)) continue;  // no sole centred here is ever usable
+      // The cheap bound first: above c_max (or too little observed), no sole centred here is usable.
+      float bound = graph.evaluator().costLowerBound(fine, p.min_supported_fraction);
+      if (bound > c_max) continue;
       const std::size_t lattice_cell = static_cast<std::size_t>(iy / lm_) * lsize_x_ + ix / lm_;
+      if (graph.evaluator().headingInvariant(fine)) {
+        // Flat and of one label: every heading is usable at exactly that bound, no sole query.
+        cell_all_groups_[lattice_cell] = 1;
+      } else {
+        // Elsewhere (object borders) the least cost of a usable sole over the headings, stopping
+        // at the first that reaches the cheap bound: with the cheap bound alone the rims of the
+        // footholds, where no sole fits, count as landings; the bound from the start then hops
+        // across them and the lattice search settles 3x more nodes (Fig. 6: 260 k instead of 87 k).
+        const float cheap = bound;
+        bound = kInf;
+        for (int h = 0; h < p.heading_count && bound > cheap; ++h) {
+          const Foothold& f = graph.foothold(ix, iy, h);
+          if (f.valid()) bound = std::min(bound, f.safety_cost);
+        }
+        if (std::isinf(bound)) continue;  // no sole centred here is ever usable
+      }
       cell_landing_[lattice_cell] = std::min(cell_landing_[lattice_cell], 1.0f + w_s * bound);
-      // A heading-invariant usable cell makes every heading group usable; else the lattice Dijkstra
-      // checks the node's headings when it reaches it (groupUsable).
-      if (invariant || group_count_ > 64) cell_groups_known_[lattice_cell] = cell_groups_[lattice_cell] = ~0ull;
       const std::size_t c = static_cast<std::size_t>(iy / m_) * size_x_ + ix / m_;
       int level = 0;
       while (level < level_count_[c] && level_cost_[c * kLevels + level] != w_s * bound) ++level;
@@ -127,6 +131,9 @@ void DijkstraHeuristic::buildLevels(FootstepGraph& graph) {
     }
   }
   buildCoarseSteps(graph);
+  levels_graph_ = &graph;
+  levels_stamp_ = graph.terrainStamp();
+  return true;
 }
 
 void DijkstraHeuristic::buildCoarseSteps(const FootstepGraph& graph) {
@@ -218,7 +225,7 @@ void DijkstraHeuristic::seedLattice(FootstepGraph& graph, const GoalStance& goal
   }
   // The seeds only (a few hundred nodes): no scan of the whole lattice.
   for (const std::size_t node : seeds) {
-    const float key = lattice_to_go_[node] + cell_start_[node % cells];
+    const float key = lattice_to_go_[node] + startBound(node);
     if (!std::isinf(key)) heap_.push_back({key, static_cast<std::uint32_t>(node)});
   }
   std::make_heap(heap_.begin(), heap_.end(), std::greater<>());
@@ -226,11 +233,10 @@ void DijkstraHeuristic::seedLattice(FootstepGraph& graph, const GoalStance& goal
 
 void DijkstraHeuristic::rebuildHeap() {
   // Every node with a tentative value and not settled yet, keyed by H + the bound from the start.
-  const std::size_t cells = static_cast<std::size_t>(lsize_x_) * static_cast<std::size_t>(lsize_y_);
   heap_.clear();
   for (std::size_t node = 0; node < lattice_to_go_.size(); ++node) {
     if (lattice_done_[node] || std::isinf(lattice_to_go_[node])) continue;
-    const float key = lattice_to_go_[node] + cell_start_[node % cells];
+    const float key = lattice_to_go_[node] + startBound(node);
     if (!std::isinf(key)) heap_.push_back({key, static_cast<std::uint32_t>(node)});
   }
   std::make_heap(heap_.begin(), heap_.end(), std::greater<>());
@@ -264,6 +270,30 @@ void DijkstraHeuristic::boundFromStart(FootstepGraph& graph, const std::array<Fo
       cell = std::min(cell, bound);
     }
   }
+  // Turning: consecutive footholds differ in heading by at most the successor table's largest turn
+  // (the first step from a real, off-lattice start foot by up to half a heading bin more), and each
+  // landing costs >= 1, so a foot at heading h needs at least this many landings: consistent along
+  // the lattice's steps, like the cell bound, and the larger of the two is kept. Without it every
+  // heading of a cell shared the cell's bound, and a goal behind the robot settled 1.6 M nodes.
+  const int headings = graph.parameters().heading_count;
+  turn_start_.assign(static_cast<std::size_t>(group_count_), 0.0f);
+  int max_turn = 0;
+  for (int h = 0; h < headings; ++h) {
+    for (Leg swing : {Leg::kLeft, Leg::kRight}) {
+      for (const LatticeStep& step : graph.successors().steps(h, swing)) max_turn = std::max(max_turn, std::abs(step.dheading));
+    }
+  }
+  if (heading_group_ == 1 && max_turn > 0) {
+    const double bin = 2.0 * M_PI / headings;
+    for (int h = 0; h < headings; ++h) {
+      double fewest = std::numeric_limits<double>::infinity();
+      for (const FootPose2D& foot : start) {
+        const double off = std::abs(wrapAngle(h * bin - foot.yaw)) - 0.5 * bin;
+        fewest = std::min(fewest, off <= 1e-9 ? 0.0 : std::ceil(off / (max_turn * bin) - 1e-9));
+      }
+      turn_start_[static_cast<std::size_t>(h)] = static_cast<float>(fewest);
+    }
+  }
   // The start feet's own lattice nodes: once one is settled, the search knows the plan's cost.
   for (Leg leg : {Leg::kLeft, Leg::kRight}) {
     LatticeState state;
@@ -277,29 +307,38 @@ void DijkstraHeuristic::boundFromStart(FootstepGraph& graph, const std::array<Fo
   last_start_ = start;
 }
 
-bool DijkstraHeuristic::groupUsable(FootstepGraph& graph, std::size_t cell, int group) {
-  if (group_count_ > 64) return true;  // no mask: every group of a cell with a usable sole counts
-  const std::uint64_t bit = 1ull << group;
-  if ((cell_groups_known_[cell] & bit) == 0) {
-    cell_groups_known_[cell] |= bit;
+float DijkstraHeuristic::landingCost(FootstepGraph& graph, std::size_t cell, int group) {
+  const float bound = cell_landing_[cell];
+  if (std::isinf(bound) || cell_all_groups_[cell]) return bound;
+  // A block of group_count_ values per cell, allocated when the cell is first asked (most cells
+  // are flat or never reached: a dense array was 23 MB on the 8 m map).
+  std::uint32_t& block = group_block_[cell];
+  if (block == kNoBlock) {
+    block = static_cast<std::uint32_t>(group_landing_.size() / static_cast<std::size_t>(group_count_));
+    group_landing_.resize(group_landing_.size() + static_cast<std::size_t>(group_count_), std::numeric_limits<float>::quiet_NaN());
+  }
+  float& landing = group_landing_[block * static_cast<std::size_t>(group_count_) + static_cast<std::size_t>(group)];
+  if (std::isnan(landing)) {
+    // The least 1 + w_s * c_s of the usable soles of the group's headings centred in the cell (the
+    // poses the forward search would land on: cached for it).
+    landing = kInf;
     const int x0 = static_cast<int>(cell % static_cast<std::size_t>(lsize_x_)) * lm_;
     const int y0 = static_cast<int>(cell / static_cast<std::size_t>(lsize_x_)) * lm_;
-    const int headings = graph.parameters().heading_count;
+    const PlannerParameters& p = graph.parameters();
+    const float w_s = static_cast<float>(p.safety_weight);
     for (int iy = y0; iy < std::min(y0 + lm_, fine_y_); ++iy) {
       for (int ix = x0; ix < std::min(x0 + lm_, fine_x_); ++ix) {
-        for (int h = group * heading_group_; h < std::min(headings, (group + 1) * heading_group_); ++h) {
-          if (graph.probe(ix, iy, h).valid()) {
-            cell_groups_[cell] |= bit;
-            return true;
-          }
+        for (int h = group * heading_group_; h < std::min(p.heading_count, (group + 1) * heading_group_); ++h) {
+          const Foothold& f = lm_ == 1 ? graph.foothold(ix, iy, h) : graph.probe(ix, iy, h);
+          if (f.valid()) landing = std::min(landing, 1.0f + w_s * f.safety_cost);
         }
       }
     }
   }
-  return (cell_groups_[cell] & bit) != 0;
+  return landing;
 }
 
-bool DijkstraHeuristic::runLattice(FootstepGraph& graph, double time_budget) {
+bool DijkstraHeuristic::runLattice(FootstepGraph& graph, double time_budget, const StopCheck& stop) {
   // A* backwards from the goal towards the start feet, keyed by H + hs (consistent), so every node
   // it settles has its exact H. It stops once the frontier's key exceeds the plan's cost (the start
   // nodes' H) by kStopMargin: the nodes of every plan within that margin of the best are settled,
@@ -308,6 +347,7 @@ bool DijkstraHeuristic::runLattice(FootstepGraph& graph, double time_budget) {
   const std::size_t cells = static_cast<std::size_t>(lsize_x_) * static_cast<std::size_t>(lsize_y_);
   float* const to_go = lattice_to_go_.data();  // not reloaded after every push
   const float* const from_start = cell_start_.data();
+  const float* const turn_start = turn_start_.data();
   const int width = lsize_x_, height = lsize_y_;
   std::size_t pops = 0;
   while (!heap_.empty()) {
@@ -316,8 +356,9 @@ bool DijkstraHeuristic::runLattice(FootstepGraph& graph, double time_budget) {
       frontier_ = key;
       return true;
     }
-    if ((++pops & 4095u) == 0 &&
-        std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count() > time_budget) {
+    if ((++pops & 1023u) == 0 &&
+        (std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count() > time_budget ||
+         (stop && stop()))) {
       frontier_ = key;  // every node not settled yet has H + hs >= key: still a lower bound
       return false;
     }
@@ -335,8 +376,8 @@ bool DijkstraHeuristic::runLattice(FootstepGraph& graph, double time_budget) {
     const std::size_t plane = node / cells;
     const Leg leg = static_cast<Leg>(plane & 1u);
     const int group = static_cast<int>(plane >> 1);
-    const float through = cell_landing_[c] + value;  // a step landing on this node, then its H
-    if (std::isinf(through) || !groupUsable(graph, c, group)) continue;  // no usable sole to land on
+    const float through = landingCost(graph, c, group) + value;  // a step landing on this node, then its H
+    if (std::isinf(through)) continue;  // no usable sole to land on
     const int cx = static_cast<int>(c % static_cast<std::size_t>(width));
     const int cy = static_cast<int>(c / static_cast<std::size_t>(width));
     // Away from the border every predecessor is on the lattice: no bounds checks.
@@ -351,7 +392,9 @@ bool DijkstraHeuristic::runLattice(FootstepGraph& graph, double time_budget) {
       const std::size_t from = static_cast<std::size_t>(static_cast<std::int64_t>(node) + step.node_delta);
       if (through < to_go[from]) {
         to_go[from] = through;
-        const float start_bound = from_start[static_cast<std::size_t>(static_cast<std::int64_t>(c) - step.dy * width - step.dx)];
+        const float start_bound =
+            std::max(from_start[static_cast<std::size_t>(static_cast<std::int64_t>(c) - step.dy * width - step.dx)],
+                     turn_start[step.group]);
         if (std::isinf(start_bound)) continue;  // the start cannot reach it: never needed
         heap_.push_back({through + start_bound, static_cast<std::uint32_t>(from)});
         std::push_heap(heap_.begin(), heap_.end(), std::greater<>());
@@ -362,17 +405,17 @@ bool DijkstraHeuristic::runLattice(FootstepGraph& graph, double time_budget) {
   return true;
 }
 
-void DijkstraHeuristic::extendTo(FootstepGraph& graph, float key, double time_budget) {
+void DijkstraHeuristic::extendTo(FootstepGraph& graph, float key, double time_budget, const StopCheck& stop) {
   if (lattice_to_go_.empty() || heap_.empty() || key + kStopMargin <= stop_key_) return;
   stop_key_ = key + kStopMargin;
-  lattice_complete_ = runLattice(graph, time_budget);
+  lattice_complete_ = runLattice(graph, time_budget, stop);
 }
 
-void DijkstraHeuristic::build(FootstepGraph& graph, const GoalStance& goal, const std::array<FootPose2D, 2>& start,
-                              double lattice_time_budget) {
+bool DijkstraHeuristic::build(FootstepGraph& graph, const GoalStance& goal, const std::array<FootPose2D, 2>& start,
+                              double lattice_time_budget, const StopCheck& stop) {
   const auto started = std::chrono::steady_clock::now();
   const bool fresh_levels = levels_graph_ != &graph || levels_stamp_ != graph.terrainStamp();
-  if (fresh_levels) buildLevels(graph);
+  if (fresh_levels && !buildLevels(graph, stop)) return false;
   lattice_time_budget -= std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
   const bool lattice = graph.parameters().lattice_resolution > 0.0;
   reused_ = !fresh_levels && have_goal_ && sameGoal(goal, last_goal_);
@@ -383,9 +426,9 @@ void DijkstraHeuristic::build(FootstepGraph& graph, const GoalStance& goal, cons
         boundFromStart(graph, start);
         rebuildHeap();
       }
-      lattice_complete_ = runLattice(graph, lattice_time_budget);
+      lattice_complete_ = runLattice(graph, lattice_time_budget, stop);
     }
-    return;
+    return true;
   }
   tolerance_ = graph.parameters().goal_position_tolerance;
   one_step_reach_ = graph.successors().oneStepReach();
@@ -406,13 +449,14 @@ void DijkstraHeuristic::build(FootstepGraph& graph, const GoalStance& goal, cons
   if (lattice) {
     boundFromStart(graph, start);
     seedLattice(graph, goal);
-    lattice_complete_ = runLattice(graph, lattice_time_budget);
+    lattice_complete_ = runLattice(graph, lattice_time_budget, stop);
   } else {
     lattice_to_go_.clear();  // off: latticeCostToGo() is 0
     lattice_complete_ = true;
   }
   last_goal_ = goal;
   have_goal_ = true;
+  return true;
 }
 
 void DijkstraHeuristic::solve(double reach_radius, const Eigen::Vector2d* goals, int goal_count, float step,

@@ -57,6 +57,9 @@ struct PlannedFootstep {
   double safety_cost{0.0};            ///< c_s the planner used [-]; the unknown cost when unknown
   bool known{true};                   ///< false: the material's cost is unknown
   double supported_fraction{1.0};     ///< [0, 1]
+  /// Swing apex above the higher of the step's two footholds [m]: the terrain along the swing
+  /// corridor plus the model's clearance, at least its min_apex.
+  double swing_height{0.0};
 };
 
 struct PlanRequest {
@@ -80,8 +83,9 @@ struct PlanStatistics {
   double time_total{0.0};             ///< [s]
   double time_terrain{0.0};           ///< sole geometry queries [s]
   double time_safety{0.0};            ///< safety-cost lookups under the soles [s]
-  double time_heuristic{0.0};         ///< heuristic precomputation (the Dijkstra grids) [s]
-  double time_search{0.0};            ///< the rest: open/closed lists and successor generation [s]
+  double time_heuristic{0.0};         ///< heuristic precomputation and its extensions, sole queries excluded [s]
+  double time_search{0.0};            ///< the rest: setup, open/closed lists, successor generation [s];
+                                      ///< time_terrain + time_safety + time_heuristic + time_search = time_total
 };
 
 struct PlanResult {

@@ -34,6 +34,7 @@
 
 #include <algorithm>
 #include <array>
+#include <functional>
 #include <limits>
 #include <utility>
 #include <vector>
@@ -42,17 +43,24 @@ namespace safe_locomotion::planner {
 
 class DijkstraHeuristic {
  public:
+  /// Asked every millisecond or so during build() and extendTo(); true stops the work at once
+  /// (cancel, or the request's deadline).
+  using StopCheck = std::function<bool()>;
+
   /// Builds the cost-to-go for `goal` on the graph's current terrain, for a plan from the feet
   /// `start` (left, right), with a budget [s] for the lattice search: when it runs out, the nodes
   /// not settled get a lower bound (still admissible, only looser). The per-cell bounds (which need
   /// sole queries) are kept while the graph's terrain stamp is unchanged, the lattice values while
   /// the goal is also unchanged (a new start only extends the search).
-  void build(FootstepGraph& graph, const GoalStance& goal, const std::array<FootPose2D, 2>& start,
-             double lattice_time_budget = std::numeric_limits<double>::infinity());
+  /// `stop` (when given) interrupts it: false when it did so before the per-cell bounds were
+  /// complete (no heuristic then; the next build() starts them again), true otherwise (a lattice
+  /// search cut short stays admissible, like one whose budget ran out).
+  bool build(FootstepGraph& graph, const GoalStance& goal, const std::array<FootPose2D, 2>& start,
+             double lattice_time_budget = std::numeric_limits<double>::infinity(), const StopCheck& stop = {});
 
   /// Resumes the lattice search until its frontier's key exceeds `key` + the stop margin (or the
   /// budget [s] runs out), so that the states a forward search reaches at f <= key get exact values.
-  void extendTo(FootstepGraph& graph, float key, double time_budget);
+  void extendTo(FootstepGraph& graph, float key, double time_budget, const StopCheck& stop = {});
 
   /// Lower bound of w_s * (sum of the safety costs of the remaining landings) from a foot at (x, y)
   /// [-]; infinity when no chain of landings reaches a goal foot.
@@ -85,7 +93,7 @@ class DijkstraHeuristic {
       return lattice_to_go_[node];
     }
     // Not settled: H + hs >= the frontier's key (a state the start cannot reach needs no bound).
-    return std::max(0.0f, frontier_ - cell_start_[cy * static_cast<std::size_t>(lsize_x_) + cx]);
+    return std::max(0.0f, frontier_ - startBound(node));
   }
   /// True when the lattice search settled the state (latticeCostToGo() is then exact).
   bool latticeSettled(const LatticeState& state) const {
@@ -138,7 +146,13 @@ class DijkstraHeuristic {
     return (plane * static_cast<std::size_t>(lsize_y_) + static_cast<std::size_t>(cy)) * static_cast<std::size_t>(lsize_x_) +
            static_cast<std::size_t>(cx);
   }
-  void buildLevels(FootstepGraph& graph);
+  /// False when `stop` interrupted it (the levels are then marked stale).
+  bool buildLevels(FootstepGraph& graph, const StopCheck& stop);
+  /// hs of a lattice node: the larger of its cell's bound and its heading's turning bound [-].
+  float startBound(std::size_t node) const {
+    const std::size_t cells = static_cast<std::size_t>(lsize_x_) * static_cast<std::size_t>(lsize_y_);
+    return std::max(cell_start_[node % cells], turn_start_[node / cells / 2]);
+  }
   void buildCoarseSteps(const FootstepGraph& graph);
   /// Starts the lattice search: the nodes that can close the plan, with the closing cost.
   void seedLattice(FootstepGraph& graph, const GoalStance& goal);
@@ -147,10 +161,10 @@ class DijkstraHeuristic {
   /// The bound hs per lattice cell of the cost from `start` to a landing there, and the start's nodes.
   void boundFromStart(FootstepGraph& graph, const std::array<FootPose2D, 2>& start);
   /// Runs (or resumes) it; false when the budget [s] ran out before its stop.
-  bool runLattice(FootstepGraph& graph, double time_budget);
-  /// True when some sole of heading group `group` centred in lattice cell `cell` is usable
-  /// (evaluated once, when first asked).
-  bool groupUsable(FootstepGraph& graph, std::size_t cell, int group);
+  bool runLattice(FootstepGraph& graph, double time_budget, const StopCheck& stop);
+  /// The least cost 1 + w_s * c_s of landing with a sole of heading group `group` centred in
+  /// lattice cell `cell` [-]; infinity when none is usable (evaluated once, when first asked).
+  float landingCost(FootstepGraph& graph, std::size_t cell, int group);
   void solve(double reach_radius, const Eigen::Vector2d* goals, int goal_count, float step,
              std::vector<float>* cost_to_go) const;
   double lookup(const std::vector<float>& grid, double x, double y) const;
@@ -183,8 +197,10 @@ class DijkstraHeuristic {
   int heading_group_{1};                  ///< headings per heading group
   int group_count_{12};
   std::vector<float> cell_landing_;       ///< per lattice cell: 1 + w_s * least safety bound; inf: none usable
-  std::vector<std::uint64_t> cell_groups_;  ///< per lattice cell: bit g set when heading group g has a usable sole
-  std::vector<std::uint64_t> cell_groups_known_;  ///< per lattice cell: bit g set once group g was checked
+  std::vector<std::uint8_t> cell_all_groups_;  ///< per lattice cell: 1 when every heading lands at cell_landing_
+  std::vector<std::uint32_t> group_block_;  ///< per lattice cell: its block in group_landing_; kNoBlock until asked
+  std::vector<float> group_landing_;      ///< per block, per heading group: landingCost(); NaN until asked
+  static constexpr std::uint32_t kNoBlock = 0xFFFFFFFFu;
   /// Per (target heading group, swing leg): the coarse steps leading there, as offsets from the
   /// predecessor (whose leg is the other one).
   std::vector<std::vector<CoarseStep>> coarse_predecessors_;
@@ -194,6 +210,7 @@ class DijkstraHeuristic {
   std::size_t settled_count_{0};          ///< set bits of lattice_done_
   std::vector<std::pair<float, std::uint32_t>> heap_;  ///< the search's queue: (H + hs, node), min first
   std::vector<float> cell_start_;         ///< per lattice cell: hs, bound of the cost from the start to land there
+  std::vector<float> turn_start_;         ///< per heading group: landings needed to turn a foot there from the start
   float frontier_{0.0f};                  ///< least key left in the queue when the search stopped
   float stop_key_{std::numeric_limits<float>::infinity()};  ///< the search stops past this key
   static constexpr std::size_t kNoNode = std::numeric_limits<std::size_t>::max();
