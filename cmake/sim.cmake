@@ -12,6 +12,7 @@ add_library(${PROJECT_NAME}_sim
   src/sim/ray_cast_camera.cpp
   src/sim/robot_builder.cpp
   src/sim/robot_model.cpp
+  src/sim/robot_scene_view.cpp
   src/sim/sim_config.cpp
   src/sim/simulator.cpp
 )

@@ -183,6 +183,10 @@ SceneView sceneViewOf(const scenario::Scenario& scenario) {
   SceneView view;
   std::map<std::string, int> index;
   for (const auto& [name, material] : scenario.materials) {
+    if (material.label_id >= kRobotLabel) {  // 254 (robot) and 255 (no hit) are the cameras' own
+      throw ConfigError("scenario '" + scenario.name + "': material '" + name + "' has label_id " +
+                        std::to_string(material.label_id) + ", the cameras reserve 254 and 255");
+    }
     index[name] = static_cast<int>(view.materials.size());
     view.materials.push_back(material);
   }
@@ -325,7 +329,7 @@ void RayCastCamera::render(const SceneView& scene, const Eigen::Isometry3d& worl
     }
   }
 
-  // Shading: Lambert with a fixed overhead light, texture in the surface's own frame, bounded noise.
+  // Shading: Lambert with the scene's light, texture in the surface's own frame, bounded noise.
   struct Look {
     Texture texture;
     double inv_scale, contrast;  ///< 1 / texture_scale [1/m]
@@ -344,8 +348,10 @@ void RayCastCamera::render(const SceneView& scene, const Eigen::Isometry3d& worl
     local_from_world.push_back(p.pose.inverse());
     local_rotation.push_back(local_from_world.back().linear().cast<float>());
   }
-  const Eigen::Vector3f light = Eigen::Vector3f(0.3f, 0.2f, 1.0f).normalized();
-  const double floor_shade = 0.35 + 0.65 * light.z();
+  const Eigen::Vector3f light = scene.lighting.direction.cast<float>().normalized();
+  const double ambient = scene.lighting.ambient;
+  const double diffuse = scene.lighting.diffuse;
+  const double floor_shade = ambient + diffuse * std::max(0.0f, light.z());
   const double sqrt3 = std::sqrt(3.0);
   const double noise_scale = config_.rgb_noise * sqrt3;
   const float no_depth = std::numeric_limits<float>::quiet_NaN();
@@ -377,7 +383,7 @@ void RayCastCamera::render(const SceneView& scene, const Eigen::Isometry3d& worl
       if (look.texture != Texture::kPlain || k >= 0) {
         if (k >= 0) {
           const Eigen::Vector3f& nw = hit_normal_[i];
-          shade = 0.35 + 0.65 * std::max(0.0f, nw.dot(light));
+          shade = ambient + diffuse * std::max(0.0f, nw.dot(light));
           if (look.texture != Texture::kPlain) {
             const int axis = dominantAxis(local_rotation[k] * nw);
             const Eigen::Vector3d p = local_from_world[k] * world_point;

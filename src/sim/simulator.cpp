@@ -311,6 +311,7 @@ SceneView Simulator::sceneView() const {
   for (std::size_t i = 0; i < view.primitives.size(); ++i) {
     if (world_->env[i + 1].body) view.primitives[i].pose = bodyPose(world_->env[i + 1].body);
   }
+  addRobotLinks(model_, linkPoses(), view);  // the cameras see the robot's own body
   return view;
 }
 

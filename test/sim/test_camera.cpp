@@ -6,6 +6,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 
@@ -208,6 +209,39 @@ TEST(Camera, RobotCamerasSeeTheScenario) {
     return d.empty() ? 0.0f : d[d.size() / 2];
   };
   EXPECT_GT(median(front.depth), median(down.depth) + 0.5);
+}
+
+// The down camera sees the robot's own foot when it swings forward (waist welded to the world, the
+// left hip forward): the pixel where the toe projects is labelled robot, no deeper than the toe, and the
+// robot's pixels are a visible share of the image but never most of it.
+TEST(Camera, RobotPixelsAreLabelledRobot) {
+  SimConfig config = test::quietConfig();
+  for (CameraConfig& c : config.robot.cameras) c.depth_noise = 0.0;
+  Simulator sim(RobotModel::fromFile(test::kUrdfPath), config, test::flatScenario());
+  sim.setBaseFixed(true);
+  ASSERT_TRUE(sim.setJointReference("l_hip_pitch_joint", -1.2));
+  ASSERT_TRUE(sim.setJointReference("l_knee_joint", 1.4));
+  ASSERT_TRUE(sim.setJointReference("l_ankle_pitch_joint", -0.2));
+  sim.run(0.5);
+  sim.renderCamera(0);
+  const CameraFrame& down = sim.cameraFrame(0);
+  // Top of the left foot's cover near its toe: foot box 0.22 x 0.13 x 0.03 centred (0.02, 0, -0.045).
+  const Eigen::Vector3d toe = sim.linkPose("l_foot") * Eigen::Vector3d(0.11, 0.0, -0.031);
+  const auto [u, v] = project(down.intrinsics, down.world_from_optical, toe);
+  ASSERT_TRUE(u >= 0 && u < down.intrinsics.width && v >= 0 && v < down.intrinsics.height)
+      << "the left toe should be in the down camera's view, projects at " << u << "," << v;
+  const std::size_t i = static_cast<std::size_t>(v) * down.intrinsics.width + u;
+  EXPECT_EQ(down.label[i], kRobotLabel);
+  // The toe or the shin in front of it: never anything behind the toe.
+  EXPECT_LE(down.depth[i], (down.world_from_optical.inverse() * toe).z() + 0.005);
+  EXPECT_GT(down.depth[i], 0.2);
+  const auto robot_pixels = std::count(down.label.begin(), down.label.end(), kRobotLabel);
+  EXPECT_GT(robot_pixels, 500);
+  EXPECT_LT(robot_pixels, static_cast<long>(down.label.size() / 2));
+  // A scenario may not take the cameras' reserved labels.
+  scenario::Scenario bad = test::flatScenario();
+  bad.materials["clash"] = test::material("clash", kRobotLabel, 1e5, 1e3, 0.6);
+  EXPECT_THROW(sceneViewOf(bad), ConfigError);
 }
 
 // Frames rendered on the worker thread: they appear at the camera rate, stamped camera_latency

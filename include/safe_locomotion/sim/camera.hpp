@@ -3,6 +3,7 @@
 #pragma once
 
 #include "safe_locomotion/scenario/scenario.hpp"
+#include "safe_locomotion/sim/robot_model.hpp"
 #include "safe_locomotion/sim/sim_config.hpp"
 
 #include <Eigen/Core>
@@ -28,6 +29,10 @@ CameraIntrinsics intrinsicsFrom(const CameraConfig& config);
 
 /// Label of pixels that hit nothing.
 constexpr std::uint8_t kNoLabel = 255;
+/// Label of pixels that see the robot's own links (never a scenario label_id: those are < 254).
+constexpr std::uint8_t kRobotLabel = 254;
+/// Name of the material the robot's links are drawn with.
+inline constexpr const char* kRobotMaterialName = "robot";
 
 /// One rendered frame. Images are row-major, `width * height` pixels.
 struct CameraFrame {
@@ -48,6 +53,13 @@ struct ScenePrimitive {
   int material{0};                      ///< index into SceneView::materials
 };
 
+/// Lambert shading of every surface: brightness = ambient + diffuse * max(0, n . direction).
+struct Lighting {
+  Eigen::Vector3d direction{0.3, 0.2, 1.0};  ///< towards the light, world frame (normalized on use)
+  double ambient{0.35};                      ///< [0, 1]
+  double diffuse{0.65};                      ///< [0, 1]
+};
+
 /// What the cameras see: a bounded floor rectangle and primitives.
 struct SceneView {
   double floor_height{0.0};                        ///< [m]
@@ -56,10 +68,16 @@ struct SceneView {
   int floor_material{0};                           ///< index into materials
   std::vector<scenario::Material> materials;
   std::vector<ScenePrimitive> primitives;
+  Lighting lighting;
 };
 
 /// Scene view of a scenario with every object at its file pose.
 SceneView sceneViewOf(const scenario::Scenario& scenario);
+
+/// Appends the collision primitives of every link of `model` at `link_poses` (world frame,
+/// RobotModel::links() order) [m] to `view`, drawn in a "robot" material labelled kRobotLabel, so
+/// the cameras see the robot's own body. Throws std::invalid_argument on a size mismatch.
+void addRobotLinks(const RobotModel& model, const std::vector<Eigen::Isometry3d>& link_poses, SceneView& view);
 
 /// Renders frames; ray directions are precomputed per pixel column and row.
 class RayCastCamera {
