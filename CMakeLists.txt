@@ -92,6 +92,7 @@ include(cmake/planner.cmake)
 include(cmake/control.cmake)
 include(cmake/sim.cmake)
 include(cmake/walking.cmake)
+include(cmake/perception.cmake)
 # ROS wrappers and nodes: one file per node family, after ros.cmake makes ROS headers visible.
 include(cmake/ros.cmake)
 # scripts/setup, demo and test are developer entry points run from the source tree, not installed tools
