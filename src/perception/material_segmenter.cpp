@@ -1,0 +1,98 @@
+// OpenCV DNN inference as DESIGN.md section 6 verified it: readNetFromONNX, OPENCV backend on the
+// CPU, blobFromImage with the training mean and scale, argmax over the channels.
+#include "safe_locomotion/perception/material_segmenter.hpp"
+
+#include "safe_locomotion/perception/perception_error.hpp"
+
+#include <opencv2/imgproc.hpp>
+
+#include <chrono>
+#include <cmath>
+#include <filesystem>
+
+namespace safe_locomotion::perception {
+
+MaterialSegmenter::MaterialSegmenter(const SegmenterConfig& config) : config_(config) {
+  const std::string why = validate(config_);
+  if (!why.empty()) throw PerceptionError("segmenter config: " + why);
+  if (!std::filesystem::is_regular_file(config_.model_path)) {
+    throw PerceptionError("segmentation model '" + config_.model_path + "' does not exist");
+  }
+  try {
+    net_ = cv::dnn::readNetFromONNX(config_.model_path);
+  } catch (const cv::Exception& e) {
+    throw PerceptionError("segmentation model '" + config_.model_path + "' cannot be read: " + e.what());
+  }
+  if (net_.empty()) throw PerceptionError("segmentation model '" + config_.model_path + "' holds no network");
+  net_.setPreferableBackend(cv::dnn::DNN_BACKEND_OPENCV);
+  net_.setPreferableTarget(cv::dnn::DNN_TARGET_CPU);
+  cv::setNumThreads(config_.threads);
+  // Warm-up forward: allocates the layers once and tells the output shape.
+  const cv::Mat probe(config_.input_height, config_.input_width, CV_8UC3, cv::Scalar(128, 128, 128));
+  try {
+    net_.setInput(cv::dnn::blobFromImage(probe, config_.scale, probe.size(),
+                                         cv::Scalar(config_.mean[0], config_.mean[1], config_.mean[2]), false, false));
+    scores_ = net_.forward();
+  } catch (const cv::Exception& e) {
+    throw PerceptionError("segmentation model '" + config_.model_path + "' fails on a " +
+                          std::to_string(config_.input_width) + "x" + std::to_string(config_.input_height) +
+                          " input: " + e.what());
+  }
+  if (scores_.dims != 4 || scores_.size[2] != config_.input_height || scores_.size[3] != config_.input_width) {
+    throw PerceptionError("segmentation model '" + config_.model_path +
+                          "': output is not a score map of the input size");
+  }
+  if (scores_.size[1] != static_cast<int>(config_.class_names.size())) {
+    throw PerceptionError("segmentation model '" + config_.model_path + "' has " + std::to_string(scores_.size[1]) +
+                          " output classes, the config names " + std::to_string(config_.class_names.size()));
+  }
+}
+
+int MaterialSegmenter::classIndex(const std::string& name) const {
+  for (std::size_t i = 0; i < config_.class_names.size(); ++i) {
+    if (config_.class_names[i] == name) return static_cast<int>(i);
+  }
+  return -1;
+}
+
+void MaterialSegmenter::segment(const cv::Mat& image, bool bgr, Segmentation& out) {
+  if (image.empty()) throw PerceptionError("segment: empty image");
+  if (image.type() != CV_8UC3) throw PerceptionError("segment: need an 8-bit 3-channel image");
+  const cv::Size input(config_.input_width, config_.input_height);
+  // Mean in R, G, B: blobFromImage applies it after the optional channel swap.
+  const cv::Scalar mean(config_.mean[0], config_.mean[1], config_.mean[2]);
+  const auto start = std::chrono::steady_clock::now();
+  net_.setInput(cv::dnn::blobFromImage(image, config_.scale, input, mean, bgr, false));
+  scores_ = net_.forward();
+  const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+
+  const int classes = scores_.size[1];
+  const int plane = input.area();
+  const auto* s = reinterpret_cast<const float*>(scores_.data);
+  cv::Mat labels(input, CV_8UC1);
+  cv::Mat confidence(input, CV_32FC1);
+  auto* l = labels.ptr<std::uint8_t>();
+  auto* c = confidence.ptr<float>();
+  for (int i = 0; i < plane; ++i) {
+    int best = 0;
+    float top = s[i];
+    for (int k = 1; k < classes; ++k) {
+      const float v = s[k * plane + i];
+      if (v > top) top = v, best = k;
+    }
+    float sum = 0.0f;  // softmax of the winner, relative to the top score (no overflow)
+    for (int k = 0; k < classes; ++k) sum += std::exp(s[k * plane + i] - top);
+    l[i] = static_cast<std::uint8_t>(best);
+    c[i] = 1.0f / sum;
+  }
+  if (image.size() != input) {
+    cv::resize(labels, out.labels, image.size(), 0, 0, cv::INTER_NEAREST);
+    cv::resize(confidence, out.confidence, image.size(), 0, 0, cv::INTER_NEAREST);
+  } else {
+    out.labels = labels;
+    out.confidence = confidence;
+  }
+  out.inference_ms = ms;
+}
+
+}  // namespace safe_locomotion::perception
