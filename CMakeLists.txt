@@ -11,11 +11,14 @@ add_compile_options(-Wall -Wextra -Wpedantic)
 find_package(catkin REQUIRED COMPONENTS
   actionlib
   actionlib_msgs
+  cv_bridge
   diagnostic_msgs
   diagnostic_updater
   dynamic_reconfigure
   geometry_msgs
+  message_filters
   message_generation
+  pcl_conversions
   roscpp
   rosgraph_msgs
   roslib
@@ -76,6 +79,8 @@ catkin_package(
     ${PROJECT_NAME}_scenario
     ${PROJECT_NAME}_terrain
     ${PROJECT_NAME}_planner
+    ${PROJECT_NAME}_perception
+    ${PROJECT_NAME}_mapping
   CATKIN_DEPENDS
     actionlib actionlib_msgs diagnostic_msgs diagnostic_updater dynamic_reconfigure geometry_msgs message_runtime roscpp rosgraph_msgs roslib sensor_msgs std_msgs tf2
     tf2_eigen tf2_geometry_msgs tf2_ros visualization_msgs
@@ -93,6 +98,7 @@ include(cmake/control.cmake)
 include(cmake/sim.cmake)
 include(cmake/walking.cmake)
 include(cmake/perception.cmake)
+include(cmake/mapping.cmake)
 # ROS wrappers and nodes: one file per node family, after ros.cmake makes ROS headers visible.
 include(cmake/ros.cmake)
 # scripts/setup, demo and test are developer entry points run from the source tree, not installed tools
@@ -101,6 +107,7 @@ include(cmake/ros.cmake)
 include(cmake/nodes_safety_cost_db.cmake)
 include(cmake/nodes_chidori_sim.cmake)
 include(cmake/nodes_footstep_planner.cmake)
+include(cmake/nodes_material_segmentation.cmake)
 
 install(DIRECTORY include/${PROJECT_NAME}/
   DESTINATION ${CATKIN_PACKAGE_INCLUDE_DESTINATION}
