@@ -33,6 +33,12 @@
   <depend>sqlite3</depend>
   <depend>urdfdom</depend>
   <depend>libode-dev</depend>
+  <depend>cv_bridge</depend>
+  <depend>message_filters</depend>
+  <depend>pcl_conversions</depend>
+  <depend>libpcl-all-dev</depend>
+  <depend>octomap</depend>
+  <depend>libopencv-dev</depend>
 
   <build_depend>message_generation</build_depend>
   <exec_depend>message_runtime</exec_depend>

@@ -1,10 +1,10 @@
 # Semantic 3D map on OctoMap (labelled clouds -> label distribution per voxel -> the planner's 2.5D
 # terrain): ROS-free.
 find_package(octomap REQUIRED)
+include_directories(SYSTEM ${OCTOMAP_INCLUDE_DIRS})  # the mapping headers use OctoMap types
 
 add_library(${PROJECT_NAME}_mapping src/mapping/semantic_octomap.cpp)
 target_include_directories(${PROJECT_NAME}_mapping PUBLIC ${CORE_INCLUDE_DIRS})
-target_include_directories(${PROJECT_NAME}_mapping SYSTEM PUBLIC ${OCTOMAP_INCLUDE_DIRS} ${PCL_INCLUDE_DIRS})
 target_link_libraries(${PROJECT_NAME}_mapping PUBLIC ${PROJECT_NAME}_terrain ${OCTOMAP_LIBRARIES} ${PCL_LIBRARIES})
 
 if(CATKIN_ENABLE_TESTING)

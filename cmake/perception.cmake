@@ -9,6 +9,8 @@ target_link_libraries(make_dataset ${PROJECT_NAME}_sim ${OpenCV_LIBS})
 install(TARGETS make_dataset RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 
 find_package(PCL REQUIRED COMPONENTS common filters)
+# The perception and mapping headers use OpenCV and PCL types: every later target may include them.
+include_directories(SYSTEM ${OpenCV_INCLUDE_DIRS} ${PCL_INCLUDE_DIRS})
 
 add_library(${PROJECT_NAME}_perception
   src/perception/cost_image.cpp
@@ -17,7 +19,6 @@ add_library(${PROJECT_NAME}_perception
   src/perception/segmenter_config.cpp
 )
 target_include_directories(${PROJECT_NAME}_perception PUBLIC ${CORE_INCLUDE_DIRS})
-target_include_directories(${PROJECT_NAME}_perception SYSTEM PUBLIC ${OpenCV_INCLUDE_DIRS} ${PCL_INCLUDE_DIRS})
 target_compile_definitions(${PROJECT_NAME}_perception PUBLIC ${PCL_DEFINITIONS})
 target_link_libraries(${PROJECT_NAME}_perception PUBLIC ${PROJECT_NAME}_terrain ${OpenCV_LIBS} ${PCL_LIBRARIES} PRIVATE yaml-cpp)
 

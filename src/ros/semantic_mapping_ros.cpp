@@ -1,0 +1,147 @@
+#include "safe_locomotion/ros/semantic_mapping_ros.hpp"
+
+#include <pcl/common/transforms.h>
+#include <pcl_conversions/pcl_conversions.h>
+#include <tf2_eigen/tf2_eigen.h>
+
+#include <cmath>
+
+namespace safe_locomotion {
+namespace {
+constexpr const char* kName = "semantic_mapping";
+}  // namespace
+
+SemanticMappingRos::SemanticMappingRos(ros::NodeHandle private_nh) : private_nh_(private_nh) {
+  if (!loadParams()) return;
+  try {
+    map_ = std::make_unique<mapping::SemanticOctoMap>(map_parameters_, class_names_);
+  } catch (const std::invalid_argument& e) {
+    ROS_ERROR_NAMED(kName, "%s", e.what());
+    return;
+  }
+  configured_ = true;
+  terrain_pub_ = private_nh_.advertise<sensor_msgs::PointCloud2>("terrain_cloud", 1, /*latch=*/true);
+  for (const std::string& topic : cloud_topics_) {
+    cloud_subs_.push_back(nh_.subscribe(topic, 2, &SemanticMappingRos::onCloud, this));
+  }
+  publish_timer_ = private_nh_.createTimer(ros::Duration(1.0 / publish_rate_), [this](const ros::TimerEvent&) {
+    publishTerrain();
+  });
+  diagnostics_.setHardwareID(kName);
+  diagnostics_.add("map", this, &SemanticMappingRos::diagnose);
+  diagnostics_timer_ = private_nh_.createTimer(ros::Duration(1.0), [this](const ros::TimerEvent&) {
+    diagnostics_.update();
+  });
+}
+
+bool SemanticMappingRos::loadParams() {
+  std::vector<double> origin{-1.0, -2.0}, size{6.0, 4.0};
+  private_nh_.param<std::string>("map_frame", map_frame_, "map");
+  private_nh_.param("cloud_topics", cloud_topics_, std::vector<std::string>{});
+  private_nh_.param("class_names", class_names_, std::vector<std::string>{});
+  private_nh_.param("resolution", map_parameters_.resolution, 0.02);
+  private_nh_.param("max_range", map_parameters_.max_range, 6.0);
+  private_nh_.param("ray_decimation", map_parameters_.ray_decimation, 4);
+  private_nh_.param("label_memory", map_parameters_.label_memory, 50.0);
+  private_nh_.param("region_origin", origin, origin);
+  private_nh_.param("region_size", size, size);
+  private_nh_.param("min_z", min_z_, -0.2);
+  private_nh_.param("max_z", max_z_, 1.0);
+  private_nh_.param("publish_rate", publish_rate_, 2.0);
+  private_nh_.param("tf_timeout", tf_timeout_, 0.2);
+  std::string error = mapping::validate(map_parameters_);
+  if (cloud_topics_.empty()) error = "~cloud_topics must name at least one labelled cloud";
+  if (class_names_.empty()) error = "~class_names must list the segmentation classes (the cloud's label indices)";
+  if (origin.size() != 2 || size.size() != 2 || !(size[0] > 0 && size[1] > 0)) {
+    error = "~region_origin and ~region_size need 2 values each, sizes > 0 [m]";
+  }
+  if (!(publish_rate_ > 0.0) || !(tf_timeout_ >= 0.0) || !(max_z_ > min_z_)) {
+    error = "need publish_rate > 0, tf_timeout >= 0, max_z > min_z";
+  }
+  if (error.empty()) {
+    region_.origin = {origin[0], origin[1]};
+    region_.resolution = map_parameters_.resolution;
+    region_.size_x = static_cast<int>(std::ceil(size[0] / region_.resolution));
+    region_.size_y = static_cast<int>(std::ceil(size[1] / region_.resolution));
+    error = terrain::validate(region_);
+  }
+  if (!error.empty()) {
+    ROS_ERROR_NAMED(kName, "invalid parameters: %s", error.c_str());
+    return false;
+  }
+  return true;
+}
+
+void SemanticMappingRos::onCloud(const sensor_msgs::PointCloud2::ConstPtr& msg) {
+  Eigen::Isometry3d map_from_sensor;
+  try {
+    map_from_sensor = tf2::transformToEigen(
+        tf_buffer_.lookupTransform(map_frame_, msg->header.frame_id, msg->header.stamp, ros::Duration(tf_timeout_)));
+  } catch (const tf2::TransformException& e) {
+    std::lock_guard<std::mutex> lock(map_mutex_);
+    ++dropped_;
+    last_error_ = e.what();
+    ROS_WARN_THROTTLE_NAMED(5.0, kName, "cloud dropped: %s", e.what());
+    return;
+  }
+  pcl::PointCloud<pcl::PointXYZL> in_sensor, in_map;
+  pcl::fromROSMsg(*msg, in_sensor);
+  pcl::transformPointCloud(in_sensor, in_map, map_from_sensor.matrix().cast<float>());
+  std::lock_guard<std::mutex> lock(map_mutex_);
+  const mapping::InsertReport report = map_->insert(in_map, map_from_sensor.translation());
+  ++clouds_;
+  last_insert_ms_ = report.milliseconds;
+  max_insert_ms_ = std::max(max_insert_ms_, report.milliseconds);
+}
+
+void SemanticMappingRos::publishTerrain() {
+  terrain::TerrainMap terrain(region_);
+  pcl::PointCloud<pcl::PointXYZL> cloud;
+  {
+    std::lock_guard<std::mutex> lock(map_mutex_);
+    if (clouds_ == 0) return;
+    last_cells_ = map_->extractTerrain(terrain, min_z_, max_z_);
+  }
+  // Map label ids back to the class indices the planner's class_names use.
+  std::vector<std::uint32_t> class_of(terrain.labelCount(), 0);
+  for (std::size_t id = 1; id < terrain.labelCount(); ++id) {
+    const std::string& name = terrain.labelName(static_cast<terrain::LabelId>(id));
+    for (std::size_t k = 0; k < class_names_.size(); ++k) {
+      if (class_names_[k] == name) class_of[id] = static_cast<std::uint32_t>(k);
+    }
+  }
+  cloud.reserve(last_cells_);
+  for (int iy = 0; iy < terrain.sizeY(); ++iy) {
+    for (int ix = 0; ix < terrain.sizeX(); ++ix) {
+      const std::size_t i = terrain.index(ix, iy);
+      if (std::isnan(terrain.height()[i]) || terrain.label()[i] == terrain::kNoLabel) continue;
+      const Eigen::Vector2d c = terrain.cellCenter(ix, iy);
+      pcl::PointXYZL p;
+      p.x = static_cast<float>(c.x()), p.y = static_cast<float>(c.y()), p.z = terrain.height()[i];
+      p.label = class_of[terrain.label()[i]];
+      cloud.push_back(p);
+    }
+  }
+  sensor_msgs::PointCloud2 msg;
+  pcl::toROSMsg(cloud, msg);
+  msg.header.frame_id = map_frame_;
+  msg.header.stamp = ros::Time::now();
+  terrain_pub_.publish(msg);
+}
+
+void SemanticMappingRos::diagnose(diagnostic_updater::DiagnosticStatusWrapper& status) {
+  std::lock_guard<std::mutex> lock(map_mutex_);
+  if (dropped_ > 0 && !last_error_.empty()) {
+    status.summary(diagnostic_msgs::DiagnosticStatus::WARN, "last dropped cloud: " + last_error_);
+  } else {
+    status.summary(diagnostic_msgs::DiagnosticStatus::OK, clouds_ ? "mapping" : "waiting for clouds");
+  }
+  status.add("clouds fused", clouds_);
+  status.add("clouds dropped", dropped_);
+  status.add("insertion last [ms]", last_insert_ms_);
+  status.add("insertion max [ms]", max_insert_ms_);
+  status.add("terrain cells", last_cells_);
+  status.add("labelled voxels", map_->labelledVoxels());
+}
+
+}  // namespace safe_locomotion
