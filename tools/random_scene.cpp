@@ -57,7 +57,8 @@ scenario::Material jittered(scenario::Material m, bool shifted, Draw& draw) {
   return m;
 }
 
-// Legs in a random stance: soles flat (ankle = -(hip + knee)), one foot possibly lifted and ahead.
+// Legs in a random stance: soles flat (ankle = -(hip + knee)); in a third of the scenes one leg
+// swings far forward and up, into the down camera's view (the lower sole stays on the floor).
 Eigen::VectorXd randomPosture(const sim::RobotModel& robot, Draw& draw) {
   Eigen::VectorXd q = Eigen::VectorXd::Zero(static_cast<Eigen::Index>(robot.dofNames().size()));
   auto set = [&](const std::string& joint, double value) {
@@ -74,6 +75,14 @@ Eigen::VectorXd randomPosture(const sim::RobotModel& robot, Draw& draw) {
     set(s + "_ankle_pitch_joint", -(hip + k));
     set(s + "_hip_roll_joint", draw.uniform(-0.06, 0.06));
     set(s + "_hip_yaw_joint", draw.uniform(-0.15, 0.15));
+  }
+  if (draw.chance(0.35)) {
+    const std::string s = draw.chance(0.5) ? "l" : "r";
+    const double hip = draw.uniform(-1.4, -0.6);
+    const double k = draw.uniform(0.6, 1.6);
+    set(s + "_hip_pitch_joint", hip);
+    set(s + "_knee_joint", k);
+    set(s + "_ankle_pitch_joint", -(hip + k) + draw.uniform(-0.25, 0.25));
   }
   return q;
 }

@@ -26,9 +26,9 @@ pcl::PointCloud<pcl::PointXYZL>::Ptr labelledCloud(const cv::Mat& depth, const c
         std::isfinite(k.cy))) {
     throw PerceptionError("labelledCloud: intrinsics must be finite with fx, fy > 0");
   }
-  if (o.stride < 1 || o.margin_px < 0 || !(o.min_depth >= 0 && o.max_depth > o.min_depth) ||
+  if (o.stride < 1 || o.margin_px < 0 || o.close_px < 0 || !(o.min_depth >= 0 && o.max_depth > o.min_depth) ||
       !std::isfinite(o.leaf_size) || o.leaf_size < 0) {
-    throw PerceptionError("labelledCloud: need stride >= 1, margin_px >= 0, 0 <= min_depth < max_depth, leaf_size >= 0");
+    throw PerceptionError("labelledCloud: need stride >= 1, margin_px >= 0, close_px >= 0, 0 <= min_depth < max_depth, leaf_size >= 0");
   }
   std::array<bool, 256> excluded{};
   for (int c : o.excluded_classes) {
@@ -36,9 +36,13 @@ pcl::PointCloud<pcl::PointXYZL>::Ptr labelledCloud(const cv::Mat& depth, const c
   }
   // Grown mask of the margin classes (the robot's outline is where a label is least certain).
   cv::Mat near_margin;
-  if (!o.margin_classes.empty() && o.margin_px > 0) {
+  if (!o.margin_classes.empty() && (o.margin_px > 0 || o.close_px > 0)) {
     cv::Mat mask = cv::Mat::zeros(labels.size(), CV_8UC1);
     for (int c : o.margin_classes) mask |= (labels == c);
+    if (o.close_px > 0) {
+      const int size = 2 * o.close_px + 1;
+      cv::morphologyEx(mask, mask, cv::MORPH_CLOSE, cv::getStructuringElement(cv::MORPH_ELLIPSE, cv::Size(size, size)));
+    }
     const int size = 2 * o.margin_px + 1;
     cv::dilate(mask, near_margin, cv::getStructuringElement(cv::MORPH_RECT, cv::Size(size, size)));
   }

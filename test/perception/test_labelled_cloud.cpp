@@ -94,7 +94,9 @@ TEST(LabelledCloud, PointsOnTheirSurfacesAndNoRobotPoint) {
       }
     }
     const Eigen::Vector3d world = f.frame.world_from_optical * Eigen::Vector3d(p.x, p.y, p.z);
-    if (p.label == 0) ASSERT_NEAR(world.z(), 0.0, 0.005);
+    if (p.label == 0) {
+      ASSERT_NEAR(world.z(), 0.0, 0.005);
+    }
     if (p.label == 3) {
       ++sponge;
       ASSERT_LT(world.z(), 0.05 + 0.005);

@@ -27,6 +27,9 @@ struct CloudOptions {
   std::vector<int> excluded_classes;  ///< class indices that never become points (robot, unknown)
   std::vector<int> margin_classes;    ///< classes whose pixels are grown by margin_px before exclusion (robot)
   int margin_px{2};                   ///< [px] >= 0
+  /// [px] >= 0: gaps up to twice this wide inside the margin classes' mask are closed first (the
+  /// robot is one solid body: pixels the classifier gets wrong inside its outline are still robot).
+  int close_px{0};
   int stride{1};                      ///< use every stride-th row and column, >= 1
   double leaf_size{0.0};              ///< > 0: PCL UniformSampling keeps one point per leaf [m]
 };
