@@ -10,6 +10,7 @@ add_library(${PROJECT_NAME}_sim
   src/sim/environment_builder.cpp
   src/sim/ray_cast_camera.cpp
   src/sim/robot_builder.cpp
+  src/sim/robot_scene_view.cpp
   src/sim/sim_config.cpp
   src/sim/simulated_robot.cpp
   src/sim/simulator.cpp
