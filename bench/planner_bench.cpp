@@ -4,7 +4,7 @@
 // and the Fig. 6 scene). Headline figures are cold plans (a fresh planner: what a first plan on a
 // new map, cost table or goal costs); warm replans have their own keys. Prints medians,
 // expansions and ratios; the last line is key=value pairs.
-#include "../test/planner/planner_scenes.hpp"
+#include "planner_scenes.hpp"
 
 #include "safe_locomotion/planner/footstep_planner.hpp"
 #include "safe_locomotion/terrain/scenario_rasterizer.hpp"

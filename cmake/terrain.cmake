@@ -15,3 +15,9 @@ install(TARGETS ${PROJECT_NAME}_terrain
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   RUNTIME DESTINATION ${CATKIN_GLOBAL_BIN_DESTINATION}
 )
+
+if(CATKIN_ENABLE_TESTING)
+  catkin_add_gtest(test_terrain test/terrain/test_terrain_map.cpp test/terrain/test_sole_evaluator.cpp
+    test/terrain/test_terrain_fusion.cpp)
+  target_link_libraries(test_terrain ${PROJECT_NAME}_terrain)
+endif()

@@ -41,11 +41,6 @@ std::vector<double> numberList(const YAML::Node& node, const std::string& key, c
 
 }  // namespace
 
-double wrapAngle(double angle) {
-  angle = std::remainder(angle, 2.0 * M_PI);
-  return angle <= -M_PI ? angle + 2.0 * M_PI : angle;
-}
-
 StepOffset relativeStep(const FootPose2D& stance, const FootPose2D& swing, Leg swing_leg) {
   const double c = std::cos(stance.yaw);
   const double s = std::sin(stance.yaw);

@@ -37,24 +37,6 @@ Eigen::Quaterniond soleOrientation(double yaw, double nx, double ny) {
 
 }  // namespace
 
-const char* statusName(PlanStatus status) {
-  switch (status) {
-    case PlanStatus::kOk: return "OK";
-    case PlanStatus::kInvalidArgument: return "INVALID_ARGUMENT";
-    case PlanStatus::kPreempted: return "PREEMPTED";
-    case PlanStatus::kInternalError: return "INTERNAL_ERROR";
-    case PlanStatus::kTimeout: return "TIMEOUT";
-    case PlanStatus::kEmptyMap: return "EMPTY_MAP";
-    case PlanStatus::kStartOffMap: return "START_OFF_MAP";
-    case PlanStatus::kStartUnsupported: return "START_UNSUPPORTED";
-    case PlanStatus::kGoalOffMap: return "GOAL_OFF_MAP";
-    case PlanStatus::kGoalInObstacle: return "GOAL_IN_OBSTACLE";
-    case PlanStatus::kNoPath: return "NO_PATH";
-    case PlanStatus::kPartialPlan: return "PARTIAL_PLAN";
-  }
-  return "?";
-}
-
 FootstepPlanner::FootstepPlanner(const FootstepModel& model, const PlannerParameters& parameters)
     : model_(model), parameters_(parameters), graph_(std::make_unique<FootstepGraph>(model, parameters)) {}
 

@@ -1,4 +1,5 @@
-// The planner's own plans, walked: the footstep planner (config/chidori_footsteps.yaml, the same
+// The planner's own plans, walked (not yet passing: built for scripts/soak --planned, not in the
+// test suite; see the walk-every-plan issue): the footstep planner (config/chidori_footsteps.yaml, the same
 // step envelope the controller checks) plans on the scenario's terrain with every cost known, and
 // the controller host walks the whole plan in simulation, planned on the map and walked in odom
 // through chidori_sim's perfect localisation. No fall, every landing within 2 cm of its footstep

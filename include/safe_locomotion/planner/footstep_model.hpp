@@ -6,6 +6,8 @@
 // change, positive outward (a left swing foot turning left).
 #pragma once
 
+#include "safe_locomotion/common/angles.hpp"
+
 #include "safe_locomotion/planner/footstep_types.hpp"
 #include "safe_locomotion/terrain/sole_footprint.hpp"
 
@@ -71,7 +73,6 @@ double soleSeparation(const terrain::SoleShape& sole, const FootPose2D& a, const
 /// Feet of a stance: the left and right sole centres at +-separation/2 across `stance`'s heading.
 FootPose2D stanceFoot(const StancePose& stance, Leg leg, double separation);
 
-/// Angle wrapped to (-pi, pi] [rad].
-double wrapAngle(double angle);
+using safe_locomotion::wrapAngle;
 
 }  // namespace safe_locomotion::planner

@@ -1,6 +1,9 @@
 // Requests, results and statuses of the footstep planner. ROS-free.
 #pragma once
 
+#include "safe_locomotion/common/leg.hpp"
+#include "safe_locomotion/common/status.hpp"
+
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 
@@ -10,32 +13,14 @@
 
 namespace safe_locomotion::planner {
 
-/// Values equal safe_locomotion/Footstep LEFT and RIGHT.
-enum class Leg : std::uint8_t { kLeft = 0, kRight = 1 };
+// The one Leg, the one status code (msg/Status.msg's numbers) and their names, from common/.
+using safe_locomotion::Leg;
+using safe_locomotion::otherLeg;
+using safe_locomotion::statusName;
+using PlanStatus = safe_locomotion::StatusCode;
 
-/// The other leg.
-inline Leg otherLeg(Leg leg) { return leg == Leg::kLeft ? Leg::kRight : Leg::kLeft; }
 /// "left" or "right".
-inline const char* legName(Leg leg) { return leg == Leg::kLeft ? "left" : "right"; }
-
-/// Values equal the safe_locomotion/Status constants of the same name.
-enum class PlanStatus : std::uint8_t {
-  kOk = 0,
-  kInvalidArgument = 1,
-  kPreempted = 7,
-  kInternalError = 8,
-  kTimeout = 9,
-  kEmptyMap = 20,
-  kStartOffMap = 21,
-  kStartUnsupported = 22,
-  kGoalOffMap = 23,
-  kGoalInObstacle = 24,
-  kNoPath = 25,
-  kPartialPlan = 26,
-};
-
-/// Name of a status, e.g. "NO_PATH".
-const char* statusName(PlanStatus status);
+inline const char* legName(Leg leg) { return safe_locomotion::toString(leg); }
 
 /// A sole on the floor: centre [m] and heading [rad], in the map frame.
 struct FootPose2D {
