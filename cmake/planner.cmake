@@ -8,7 +8,7 @@ add_library(${PROJECT_NAME}_planner
   src/planner/planner_parameters.cpp
 )
 target_include_directories(${PROJECT_NAME}_planner PUBLIC ${CORE_INCLUDE_DIRS})
-target_link_libraries(${PROJECT_NAME}_planner PUBLIC ${PROJECT_NAME}_terrain ${PROJECT_NAME}_common PRIVATE yaml-cpp)
+target_link_libraries(${PROJECT_NAME}_planner PUBLIC ${PROJECT_NAME}_terrain ${PROJECT_NAME}_robot ${PROJECT_NAME}_common PRIVATE yaml-cpp)
 
 if(CATKIN_ENABLE_TESTING)
   catkin_add_gtest(test_footstep_planner test/planner/test_footstep_model.cpp test/planner/test_footstep_planner.cpp

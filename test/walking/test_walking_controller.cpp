@@ -69,11 +69,12 @@ TEST(WalkingController, BadMeasurementsAndFootstepsAreRejectedAndChangeNothing) 
   const sc::ControllerOutput before = c.output();
   // A NaN tick is ignored: the references stay.
   EXPECT_LT((c.update(bad).joints[0] - before.joints[0]).norm(), 1e-12);
-  // A footstep 2 m away and a NaN footstep are refused; the controller keeps standing.
+  // A footstep with a 20 s step time and a NaN footstep are refused; the controller keeps standing
+  // (how far a step may go is the step envelope's, checked by the controller host).
   struct Case { const char* name; sc::Footstep step; };
   Eigen::Isometry3d nan_pose = sole(0.1, -0.1);
   nan_pose.translation().x() = std::numeric_limits<double>::quiet_NaN();
-  for (const Case& k : {Case{"too far", {sc::Leg::kRight, sole(2.0, -0.1)}}, Case{"NaN", {sc::Leg::kRight, nan_pose}}}) {
+  for (const Case& k : {Case{"20 s step", {sc::Leg::kRight, sole(0.1, -0.1), 20.0}}, Case{"NaN", {sc::Leg::kRight, nan_pose}}}) {
     EXPECT_NE(c.walk({k.step}), "") << k.name;
     EXPECT_EQ(c.mode(), sc::ControllerMode::kStanding) << k.name;
   }

@@ -7,6 +7,7 @@
 #pragma once
 
 #include "safe_locomotion/common/angles.hpp"
+#include "safe_locomotion/robot/step_envelope.hpp"
 
 #include "safe_locomotion/planner/footstep_types.hpp"
 #include "safe_locomotion/terrain/sole_footprint.hpp"
@@ -16,17 +17,8 @@
 
 namespace safe_locomotion::planner {
 
-struct StepLimits {
-  double max_forward{0.30};    ///< [m]
-  double max_backward{0.15};   ///< [m], >= 0
-  double min_lateral{0.16};    ///< foot centre separation across the stance foot [m]
-  double max_lateral{0.32};    ///< [m]
-  double max_turn_out{0.349};  ///< [rad]
-  double max_turn_in{0.349};   ///< [rad]
-  double max_step_up{0.10};    ///< [m]
-  double max_step_down{0.10};  ///< [m]
-  double min_sole_gap{0.0};    ///< the two soles' rectangles keep at least this distance [m]
-};
+/// The one step envelope, shared with the walking controller's checks (robot/step_envelope.hpp).
+using StepLimits = robot::StepEnvelope;
 
 /// What the walking controller's swing can clear (config/chidori_footsteps.yaml, `swing`).
 struct SwingLimits {
