@@ -1,6 +1,7 @@
 # CHIDORI's footstep model: sole size, kinematic step limits and the successor set of the footstep
 # planner. Read by the planner core (loadFootstepModel) and by the footstep_planner node (parameter
-# ~robot_model_file). Step offsets are the swing foot's pose in the stance foot's frame, mirrored
+# ~robot_model_file); its `limits` are the one step envelope, which the controller host checks every
+# footstep against too (robot::loadStepEnvelope; chidori_sim's ~footstep_model). Step offsets are the swing foot's pose in the stance foot's frame, mirrored
 # per leg: dx forward, lateral = centre separation away from the stance foot, turn = outward yaw.
 
 sole:
