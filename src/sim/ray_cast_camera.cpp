@@ -5,6 +5,7 @@
 #include "safe_locomotion/sim/camera.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
 #include <map>
@@ -273,28 +274,42 @@ void RayCastCamera::render(const SceneView& scene, const Eigen::Isometry3d& worl
   for (std::size_t k = 0; k < scene.primitives.size(); ++k) {
     const ScenePrimitive& p = scene.primitives[k];
     const Eigen::Vector3d e = halfExtents(p);
-    int u0 = w, u1 = -1, v0 = h, v1 = -1;
-    bool in_front = false;
-    bool straddles = false;
+    // The screen rectangle of the bounding box's part in front of the camera: its corners there and,
+    // for a box that reaches behind the camera (the robot's own links), where its edges cross the
+    // near plane z = kNear. What lies nearer projects outside the image unless it is within ~1 mm
+    // of the optical axis.
+    constexpr double kNear = 1e-3;  // [m]
+    std::array<Eigen::Vector3d, 8> pc;
     for (int c = 0; c < 8; ++c) {
       const Eigen::Vector3d corner((c & 1) ? e.x() : -e.x(), (c & 2) ? e.y() : -e.y(), (c & 4) ? e.z() : -e.z());
-      const Eigen::Vector3d pc = optical_from_world * (p.pose * corner - o);
-      if (pc.z() <= 1e-3) {
-        straddles = true;
-        continue;
+      pc[static_cast<std::size_t>(c)] = optical_from_world * (p.pose * corner - o);
+    }
+    double pu0 = kInf, pu1 = -kInf, pv0 = kInf, pv1 = -kInf;
+    bool in_front = false;
+    const auto include = [&](const Eigen::Vector3d& q) {
+      const double pu = intrinsics_.fx * q.x() / q.z() + intrinsics_.cx;
+      const double pv = intrinsics_.fy * q.y() / q.z() + intrinsics_.cy;
+      pu0 = std::min(pu0, pu), pu1 = std::max(pu1, pu), pv0 = std::min(pv0, pv), pv1 = std::max(pv1, pv);
+    };
+    for (int c = 0; c < 8; ++c) {
+      const Eigen::Vector3d& a = pc[static_cast<std::size_t>(c)];
+      if (a.z() > kNear) {
+        in_front = true;
+        include(a);
       }
-      in_front = true;
-      const double pu = intrinsics_.fx * pc.x() / pc.z() + intrinsics_.cx;
-      const double pv = intrinsics_.fy * pc.y() / pc.z() + intrinsics_.cy;
-      u0 = std::min(u0, static_cast<int>(std::floor(pu)));
-      u1 = std::max(u1, static_cast<int>(std::ceil(pu)));
-      v0 = std::min(v0, static_cast<int>(std::floor(pv)));
-      v1 = std::max(v1, static_cast<int>(std::ceil(pv)));
+      for (int bit = 1; bit < 8; bit <<= 1) {  // each of the 12 edges once, from its lower corner
+        if (c & bit) continue;
+        const Eigen::Vector3d& b = pc[static_cast<std::size_t>(c | bit)];
+        if ((a.z() > kNear) == (b.z() > kNear)) continue;
+        include(a + (b - a) * ((kNear - a.z()) / (b.z() - a.z())));
+      }
     }
     if (!in_front) continue;
-    if (straddles) {  // partly behind the camera: its projection is unbounded, test every pixel
-      u0 = 0, u1 = w - 1, v0 = 0, v1 = h - 1;
-    }
+    // Clamped in floating point first: a crossing near the optical plane projects very far.
+    int u0 = static_cast<int>(std::floor(std::max(pu0, -1.0)));
+    int u1 = static_cast<int>(std::ceil(std::min(pu1, static_cast<double>(w))));
+    int v0 = static_cast<int>(std::floor(std::max(pv0, -1.0)));
+    int v1 = static_cast<int>(std::ceil(std::min(pv1, static_cast<double>(h))));
     u0 = std::max(u0, 0), v0 = std::max(v0, 0), u1 = std::min(u1, w - 1), v1 = std::min(v1, h - 1);
     if (u0 > u1 || v0 > v1) continue;
 
