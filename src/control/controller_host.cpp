@@ -157,9 +157,16 @@ std::uint64_t ControllerHost::walk(const std::vector<Footstep>& steps, const std
     if (status) *status = {code, std::move(message)};
     return std::uint64_t{0};
   };
+  if (gait) {
+    if (const std::string error = validate(*gait); !error.empty()) return refuse(StatusCode::kInvalidArgument, "gait: " + error);
+  }
   for (std::size_t i = 0; i < steps.size(); ++i) {
     if (!isValidPose(steps[i].sole))
       return refuse(StatusCode::kInvalidArgument, "footstep " + std::to_string(i) + ": not a finite, orthonormal pose");
+    if (!(std::isfinite(steps[i].step_time) && steps[i].step_time >= 0.0 && steps[i].step_time <= 10.0) ||
+        !(std::isfinite(steps[i].swing_height) && steps[i].swing_height >= 0.0 && steps[i].swing_height <= 0.25))
+      return refuse(StatusCode::kInvalidArgument,
+                    "footstep " + std::to_string(i) + ": step_time must be in [0, 10] s and swing_height in [0, 0.25] m");
     if (steps[i].leg != Leg::kLeft && steps[i].leg != Leg::kRight)
       return refuse(StatusCode::kInvalidArgument, "footstep " + std::to_string(i) + ": leg must be left or right");
   }

@@ -189,13 +189,20 @@ TEST_F(ControllerHostTest, RefusalsChangeNothing) {
     EXPECT_NE(status.message.find(o.why), std::string::npos) << status.message;
     EXPECT_EQ(host_->activeGoal(), 0u);
   }
-  // A gait the controller refuses (swing 2 m high) ends the goal before it moves.
+  // Gait values out of range are refused as such: a 2 m swing, a double support ratio of 1, a step
+  // of 1e300 s, per goal or per footstep.
   GaitParameters high = host_->controller().config().gait;
   high.swing_height = 2.0;
-  const std::uint64_t far = host_->walk(forward(2, 0.1), high, &status);
-  run(0.1);
-  ASSERT_NE(outcomeOf(far), nullptr);
-  EXPECT_EQ(outcomeOf(far)->status.code, StatusCode::kUnreachableStep);
+  GaitParameters ratio = host_->controller().config().gait;
+  ratio.double_support_ratio = 1.0;
+  std::vector<Footstep> slow = forward(2, 0.1);
+  slow[1].step_time = 1e300;
+  const struct { std::vector<Footstep> steps; std::optional<GaitParameters> gait; const char* what; } bad_gaits[] = {
+      {forward(2, 0.1), high, "swing 2 m"}, {forward(2, 0.1), ratio, "ratio 1"}, {slow, std::nullopt, "1e300 s step"}};
+  for (const auto& b : bad_gaits) {
+    EXPECT_EQ(host_->walk(b.steps, b.gait, &status), 0u) << b.what;
+    EXPECT_EQ(status.code, StatusCode::kInvalidArgument) << b.what << ": " << status.message;
+  }
   // Stance commands are refused while a goal is active.
   const std::uint64_t walking = host_->walk(forward(2, 0.1), std::nullopt, &status);
   StanceTarget stance;

@@ -79,8 +79,8 @@ class ControllerHost {
   /// Queues a walk of `steps` (sole poses in the odometry frame); it starts once the robot is at rest
   /// in double support. A goal still pending ends PREEMPTED at once; a walk in progress is preempted
   /// and this one starts when it stands. Returns the goal id, or an error (kInvalidArgument for a
-  /// non-finite pose, kUnreachableStep for a step outside the envelope, kRobotNotReady before the
-  /// controller runs) and nothing changes.
+  /// non-finite pose or gait values out of range, kUnreachableStep for a step outside the envelope,
+  /// kRobotNotReady before the controller runs) and nothing changes.
   std::uint64_t walk(const std::vector<Footstep>& steps, const std::optional<GaitParameters>& gait, Outcome* status);
   /// Cancels the current goal: a pending one ends PREEMPTED now, a walking one in double support.
   void cancel();
