@@ -74,13 +74,18 @@ void ControllerHost::rebuild() {
   fallen_ = false;
 }
 
+void ControllerHost::legReadings(const robot::RobotMeasurement& m, std::array<LegJoints, 2>& q,
+                                 std::array<double, 2>& normal) const {
+  for (std::size_t leg = 0; leg < 2; ++leg) {
+    for (std::size_t j = 0; j < static_cast<std::size_t>(kLegJoints); ++j) q[leg][j] = m.q[model_.dof[leg][j]];
+    normal[leg] = m.wrenches[leg].force.z();  // along the sensor z, where the leg's spring acts
+  }
+}
+
 MeasuredState ControllerHost::measure(const robot::RobotMeasurement& m) {
   std::array<LegJoints, 2> q;
   std::array<double, 2> normal{};
-  for (std::size_t leg = 0; leg < 2; ++leg) {
-    for (std::size_t j = 0; j < static_cast<std::size_t>(kLegJoints); ++j) q[leg][j] = m.q[model_.dof[leg][j]];
-    normal[leg] = m.wrenches[leg].force.z();
-  }
+  legReadings(m, q, normal);
   const double dt = last_sample_ >= 0.0 ? m.time - last_sample_ : 0.0;
   last_sample_ = m.time;
   const StateEstimate& e = estimator_->update(dt, q, normal, m.imu.orientation);
@@ -104,10 +109,7 @@ bool ControllerHost::startController(const robot::RobotMeasurement& m) {
   if (m.time < start_time_ + parameters_.startup_time) return false;
   std::array<LegJoints, 2> q;
   std::array<double, 2> normal{};
-  for (std::size_t leg = 0; leg < 2; ++leg) {
-    for (std::size_t j = 0; j < static_cast<std::size_t>(kLegJoints); ++j) q[leg][j] = m.q[model_.dof[leg][j]];
-    normal[leg] = m.wrenches[leg].force.z();
-  }
+  legReadings(m, q, normal);
   const std::string error = initial_soles_ ? estimator_->reset(initial_soles_()) : estimator_->resetAtOrigin(q, normal);
   if (!error.empty()) return false;
   measured_ = measure(m);

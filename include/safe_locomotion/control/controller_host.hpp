@@ -106,6 +106,8 @@ class ControllerHost {
  private:
   void rebuild();
   bool startController(const robot::RobotMeasurement& m);
+  /// The legs' joints and F/T normal forces out of a sample.
+  void legReadings(const robot::RobotMeasurement& m, std::array<LegJoints, 2>& q, std::array<double, 2>& normal) const;
   MeasuredState measure(const robot::RobotMeasurement& m);
   void detectFall();
   void advanceGoals();
