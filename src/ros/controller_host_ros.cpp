@@ -188,9 +188,11 @@ void ControllerHostRos::onStance(const StanceCommand::ConstPtr& message) {
 }
 
 void ControllerHostRos::publishTransforms() {
-  if (!host_->estimate().valid) return;
+  if (!host_->estimate().valid || !std::isfinite(host_->measured().time)) return;
   geometry_msgs::TransformStamped t = tf2::eigenToTransform(host_->estimate().base);
-  t.header.stamp = ros::Time::now();
+  // Stamped with the sample it was estimated from: ros::Time::now() follows /clock, which can lag
+  // the robot's own time and would repeat stamps.
+  t.header.stamp = ros::Time(host_->measured().time);
   t.header.frame_id = odom_frame_;
   t.child_frame_id = base_frame_;
   tf_broadcaster_.sendTransform(t);

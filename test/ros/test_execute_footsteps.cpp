@@ -42,6 +42,9 @@ TEST(ExecuteFootsteps, WalksFourStepsAndEndsOnTheFootsteps) {
       });
   Client client("execute_footsteps", true);
   ASSERT_TRUE(client.waitForServer(ros::Duration(60.0))) << "no execute_footsteps server";
+  // waitForServer() returns once the server's status arrives, which can be before the server has
+  // connected to this client's goal topic; a goal sent then is lost (a known actionlib race).
+  ros::Duration(1.0).sleep();  // simulated time
 
   safe_locomotion::ExecuteFootstepsGoal goal;
   goal.footsteps.header.frame_id = "map";
