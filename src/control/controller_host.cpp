@@ -37,8 +37,7 @@ HostRobotModel makeHostRobotModel(const robot::RobotDescription& d, const Eigen:
   m.body.cog_in_waist = cog_in_waist;
   m.mass = BodyMassModel::fromModel(d.model, m.body.legs, waist);
   m.estimator.legs = m.body.legs;
-  m.imu_in_waist = d.fixedTransform(waist, d.hardware.imu_frame);
-  m.estimator.imu_in_waist = m.imu_in_waist;
+  m.estimator.imu_in_waist = d.fixedTransform(waist, d.hardware.imu_frame);
   m.estimator.base_in_waist = d.fixedTransform(waist, d.hardware.root_link);
   if (d.hardware.leg_compliance.enabled) {
     m.estimator.leg_stiffness = d.hardware.leg_compliance.stiffness;
@@ -92,7 +91,7 @@ MeasuredState ControllerHost::measure(const robot::RobotMeasurement& m) {
   MeasuredState s;
   s.time = e.valid ? m.time : std::nan("");  // the controller holds its references on an invalid sample
   s.joints = q;
-  const Eigen::Matrix3d imu_in_waist = model_.imu_in_waist.linear();
+  const Eigen::Matrix3d imu_in_waist = model_.estimator.imu_in_waist.linear();
   s.waist_orientation = Eigen::Quaterniond(m.imu.orientation.normalized().toRotationMatrix() * imu_in_waist.transpose());
   s.waist_angular_velocity = imu_in_waist * m.imu.angular_velocity;
   for (std::size_t leg = 0; leg < 2; ++leg) {
@@ -165,10 +164,8 @@ std::uint64_t ControllerHost::walk(const std::vector<Footstep>& steps, const std
   for (std::size_t i = 0; i < steps.size(); ++i) {
     if (!isValidPose(steps[i].sole))
       return refuse(StatusCode::kInvalidArgument, "footstep " + std::to_string(i) + ": not a finite, orthonormal pose");
-    if (!(std::isfinite(steps[i].step_time) && steps[i].step_time >= 0.0 && steps[i].step_time <= 10.0) ||
-        !(std::isfinite(steps[i].swing_height) && steps[i].swing_height >= 0.0 && steps[i].swing_height <= 0.25))
-      return refuse(StatusCode::kInvalidArgument,
-                    "footstep " + std::to_string(i) + ": step_time must be in [0, 10] s and swing_height in [0, 0.25] m");
+    if (const std::string timing = validateTiming(steps[i]); !timing.empty())
+      return refuse(StatusCode::kInvalidArgument, "footstep " + std::to_string(i) + ": " + timing);
     if (steps[i].leg != Leg::kLeft && steps[i].leg != Leg::kRight)
       return refuse(StatusCode::kInvalidArgument, "footstep " + std::to_string(i) + ": leg must be left or right");
   }

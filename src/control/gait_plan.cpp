@@ -24,6 +24,14 @@ bool isUpright(const Eigen::Isometry3d& sole) { return sole.linear()(2, 2) > 0.5
 
 }  // namespace
 
+std::string validateTiming(const Footstep& step) {
+  if (!(std::isfinite(step.step_time) && step.step_time >= 0.0 && step.step_time <= kMaxStepTime))
+    return "step_time must be 0 (the gait's) or in (0, 10] [s]";
+  if (!(std::isfinite(step.swing_height) && step.swing_height >= 0.0 && step.swing_height <= kMaxSwingHeight))
+    return "swing_height must be 0 (the gait's) or in (0, 0.25] [m]";
+  return "";
+}
+
 std::string validate(const GaitParameters& p) {
   if (!(finiteAbove(p.step_time, 0.0) && p.step_time <= kMaxStepTime)) return "step_time must be in (0, 10] [s]";
   if (!(std::isfinite(p.double_support_ratio) && p.double_support_ratio > 0.0 && p.double_support_ratio < 1.0))
@@ -54,10 +62,7 @@ std::string GaitPlan::build(const Eigen::Isometry3d& left_sole, const Eigen::Iso
     if (step.leg != Leg::kLeft && step.leg != Leg::kRight) return where.str() + "leg must be LEFT or RIGHT";
     if (!isValidPose(step.sole)) return where.str() + "sole pose must be a finite rigid transform";
     if (!isUpright(step.sole)) return where.str() + "sole is tilted more than 60 degrees from horizontal";
-    if (!(std::isfinite(step.step_time) && step.step_time >= 0.0 && step.step_time <= kMaxStepTime))
-      return where.str() + "step_time must be 0 (the gait's) or in (0, 10] [s]";
-    if (!(std::isfinite(step.swing_height) && step.swing_height >= 0.0 && step.swing_height <= kMaxSwingHeight))
-      return where.str() + "swing_height must be 0 (the gait's) or in (0, 0.25] [m]";
+    if (const std::string timing = validateTiming(step); !timing.empty()) return where.str() + timing;
   }
 
   GaitPlan result;

@@ -24,11 +24,14 @@ StateEstimator::StateEstimator(EstimatorModel model, EstimatorParameters paramet
     if (const std::string error = validate(leg); !error.empty()) throw std::invalid_argument("estimator: " + error);
 }
 
-Eigen::Isometry3d StateEstimator::soleInWaist(Leg leg, const LegJoints& q, double deflection) const {
-  const Eigen::Isometry3d nominal = legForwardKinematics(model_.legs[index(leg)], q);
+Eigen::Isometry3d StateEstimator::deflected(Leg leg, const Eigen::Isometry3d& nominal, double deflection) const {
   if (deflection == 0.0) return nominal;
   const Eigen::Isometry3d& sensor_in_sole = model_.sensor_in_sole[index(leg)];
   return nominal * sensor_in_sole * Eigen::Translation3d(0.0, 0.0, deflection) * sensor_in_sole.inverse();
+}
+
+Eigen::Isometry3d StateEstimator::soleInWaist(Leg leg, const LegJoints& q, double deflection) const {
+  return deflected(leg, legForwardKinematics(model_.legs[index(leg)], q), deflection);
 }
 
 namespace {
@@ -117,8 +120,11 @@ const StateEstimate& StateEstimator::update(double dt, const std::array<LegJoint
 
 void StateEstimator::compute(const std::array<LegJoints, 2>& joints,
                              const std::optional<Eigen::Quaterniond>& imu_orientation) {
-  const std::array<Eigen::Isometry3d, 2> in_waist{soleInWaist(Leg::kLeft, joints[0], leg_deflection_[0]),
-                                                  soleInWaist(Leg::kRight, joints[1], leg_deflection_[1])};
+  // Each leg's forward kinematics once: the sensor sits above the spring, the sole below it.
+  const std::array<Eigen::Isometry3d, 2> nominal{legForwardKinematics(model_.legs[0], joints[0]),
+                                                 legForwardKinematics(model_.legs[1], joints[1])};
+  const std::array<Eigen::Isometry3d, 2> in_waist{deflected(Leg::kLeft, nominal[0], leg_deflection_[0]),
+                                                  deflected(Leg::kRight, nominal[1], leg_deflection_[1])};
   const std::size_t a = index(estimate_.anchor);
   const Eigen::Isometry3d anchor = anchor_ground_ * Eigen::Translation3d(0.0, 0.0, -rubber_compression_[a]);
   // Waist orientation: heading through the anchor's kinematics (the IMU's yaw drifts on a real
@@ -139,7 +145,7 @@ void StateEstimator::compute(const std::array<LegJoints, 2>& joints,
     // The anchor keeps its place on the ground; its tilt is the one the IMU and encoders see (a
     // loaded sole rolls on its rubber).
     if (j == a) estimate_.sole[j].translation() = anchor.translation();
-    estimate_.sensor[j] = waist * legForwardKinematics(model_.legs[j], joints[j]) * model_.sensor_in_sole[j];
+    estimate_.sensor[j] = waist * nominal[j] * model_.sensor_in_sole[j];
   }
   estimate_.valid = true;
 }

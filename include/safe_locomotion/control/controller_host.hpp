@@ -52,7 +52,6 @@ struct HostRobotModel {
   EstimatorModel estimator;
   std::array<std::array<int, kLegJoints>, 2> dof{};  ///< leg joints' indices in RobotMeasurement::q
   Eigen::Vector2d sole_size{0.22, 0.13};             ///< [m]
-  Eigen::Isometry3d imu_in_waist{Eigen::Isometry3d::Identity()};
   double mass_kg{0.0};
   double leg_stiffness{0.0};  ///< rubber and leg compliance in series [N/m]
 };

@@ -19,6 +19,10 @@ struct Footstep {
   double swing_height{0.0};  ///< this step's swing apex above the higher foothold [m]; 0: the gait's
 };
 
+/// "" when the footstep's own step_time (0 or (0, 10] s) and swing_height (0 or (0, 0.25] m) are in
+/// range, else which is not.
+std::string validateTiming(const Footstep& step);
+
 /// Timing and swing parameters. Defaults follow hrpsys-base AutoBalancer's gait generator.
 struct GaitParameters {
   double step_time{1.0};                   ///< one step: double support + single support [s], in (0, 10]

@@ -77,6 +77,8 @@ class StateEstimator {
 
  private:
   void compute(const std::array<LegJoints, 2>& joints, const std::optional<Eigen::Quaterniond>& imu_orientation);
+  /// `nominal` (the encoders' sole in the waist) with the leg's deflection folded in.
+  Eigen::Isometry3d deflected(Leg leg, const Eigen::Isometry3d& nominal, double deflection) const;
   /// Settles the spring-damper states to the forces (after a reset) or advances them by dt.
   void filterSprings(double dt, const std::array<double, 2>& normal_force);
   /// The anchor's ground pose (below the sole by the rubber's compression) [m].
