@@ -20,6 +20,12 @@ limits:
   max_step_up: 0.10        # [m]
   max_step_down: 0.10      # [m]
   min_sole_gap: 0.01       # the two sole rectangles keep at least this distance [m]
+  # Combined limit: a step up or down by more than height_change_threshold strides at most
+  # max_stride_with_height forward or back. Walked in simulation: 0.10 m up and down with 0.25 m
+  # strides (test_walking_block; a 0.22 m sole needs about 0.24 m to get onto a block at all); a
+  # 0.29 m stride onto a 0.04 m step leaves the rear leg out of reach (leg IK fails, the robot falls).
+  max_stride_with_height: 0.25   # [m]
+  height_change_threshold: 0.02  # [m]
 
 # The successor set is the grid dx x lateral x turn_deg; combinations outside the limits above
 # (e.g. an inward turn that would make the soles touch) are dropped when the file is read.

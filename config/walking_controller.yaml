@@ -13,8 +13,9 @@ cog_in_waist: [0.0, 0.0, -0.02]
 # ZMP preview control on the cart-table model (Kajita et al. 2003); Q, R and horizon as hrpsys-base.
 preview:
   cog_height: 0.70        # z_c, COG height above the ground [m]; with urdf/chidori.urdf (straight-leg waist
-                          # height 0.78 m) 0.70 keeps every tick of walking, 0.08-0.10 m steps up and down and
-                          # turning inside the leg's reach and joint limits (test_control_walking_ik)
+                          # height 0.78 m) 0.70 keeps 0.10 m steps up and down and turning inside the legs'
+                          # reach and joint limits (test_control_walking_ik); long steps lower it (gait
+                          # reach_drop_*). 0.66 everywhere bends the knee on a 0.10 m block too far (falls)
   gravity: 9.80665        # g [m/s^2]
   preview_time: 1.6       # preview horizon [s]
   zmp_weight: 1.0         # Q, weight of the ZMP tracking error [-]
@@ -32,6 +33,21 @@ gait:
   initial_double_support_time: 0.8  # ZMP from between the feet onto the first support foot [s]
   final_double_support_time: 0.8    # ZMP from the last support foot back to between the feet [s]
   settle_time: 1.6                  # final hold while the COG settles (the walk ends after it) [s]
+  # Timing adaptation: a large step gets more time than step_time (each footstep's own step_time
+  # too), so that its swing sole travels at most max_swing_speed and turns at most max_swing_yaw_rate
+  # on average over the swing. 0 switches either off. Tuned on the step envelope's corners (0.30 m
+  # ahead, 0.28 m beside, 20 deg out, 12 steps): at 1.0 s per step they fall after 6 steps, at 1.1 s
+  # they land within 12.4 mm; the planner's own flat-ground plans (scripts/soak --planned) fall in 3
+  # of 20 goals at 0.75 m/s and 0.8 rad/s, none at 0.6 and 0.6.
+  max_swing_speed: 0.625            # [m/s]: 1.2 s per 0.30 m stride (0.60 m sole travel): 0.25 m/s
+  max_swing_yaw_rate: 0.6           # [rad/s]: 1.45 s for a 40 deg zigzag swing (alternating 20 deg turns)
+  # Reach: where the soles (a double support's two, a single support's support sole and swing
+  # target) are further apart horizontally than reach_drop_start, the COG is lowered by
+  # reach_drop_gain per metre beyond it. At a constant 0.70 m the envelope's corner (0.30 m ahead,
+  # 0.28 m beside: 0.41 m apart) is out of the swing leg's reach at touch-down (leg IK fails, fall at
+  # step 2); 0.66 m reaches it.
+  reach_drop_start: 0.36            # [m]: a 0.30 m stride at the nominal 0.20 m separation keeps 0.70 m
+  reach_drop_gain: 0.8              # [-]: 0.04 m lower at 0.41 m apart
   # How far a footstep may be from the other foot is the step envelope's (config/chidori_footsteps.yaml
   # limits, the planner's too), checked by the controller host before the robot moves.
 

@@ -46,7 +46,20 @@ std::string validate(const GaitParameters& p) {
   if (!finiteAbove(p.final_double_support_time, 0.0))
     return "final_double_support_time must be a finite number > 0 [s]";
   if (!finiteAtLeast(p.settle_time, 0.0)) return "settle_time must be a finite number >= 0 [s]";
+  if (!finiteAtLeast(p.max_swing_speed, 0.0)) return "max_swing_speed must be a finite number >= 0 [m/s]";
+  if (!finiteAtLeast(p.max_swing_yaw_rate, 0.0)) return "max_swing_yaw_rate must be a finite number >= 0 [rad/s]";
+  if (!finiteAtLeast(p.reach_drop_start, 0.0)) return "reach_drop_start must be a finite number >= 0 [m]";
+  if (!finiteAtLeast(p.reach_drop_gain, 0.0) || p.reach_drop_gain > 1.0)
+    return "reach_drop_gain must be in [0, 1] [-]";
   return "";
+}
+
+double minimumStepTime(const Eigen::Isometry3d& from, const Eigen::Isometry3d& to, const GaitParameters& p) {
+  double swing = 0.0;
+  if (p.max_swing_speed > 0.0) swing = (to.translation() - from.translation()).norm() / p.max_swing_speed;
+  if (p.max_swing_yaw_rate > 0.0)
+    swing = std::max(swing, std::abs(wrapAngle(yawOf(to) - yawOf(from))) / p.max_swing_yaw_rate);
+  return swing / (1.0 - p.double_support_ratio);
 }
 
 std::string GaitPlan::build(const Eigen::Isometry3d& left_sole, const Eigen::Isometry3d& right_sole,
@@ -70,11 +83,16 @@ std::string GaitPlan::build(const Eigen::Isometry3d& left_sole, const Eigen::Iso
   result.steps_ = steps;
   result.initial_soles_ = {left_sole, right_sole};
   std::array<Eigen::Isometry3d, 2> soles = result.initial_soles_;
-  // Each step's own time (or the gait's) splits into the double support before it and its swing.
-  const auto stepTime = [&](int i) {
-    const double own = steps[static_cast<std::size_t>(i)].step_time;
-    return own > 0.0 ? own : parameters.step_time;
-  };
+  // Each step's own time (or the gait's), lengthened where the swing needs more (timing
+  // adaptation), splits into the double support before it and its swing.
+  std::vector<double> step_times;
+  for (const Footstep& step : steps) {
+    const double own = step.step_time > 0.0 ? step.step_time : parameters.step_time;
+    step_times.push_back(std::max(own, minimumStepTime(soles[index(step.leg)], step.sole, parameters)));
+    soles[index(step.leg)] = step.sole;
+  }
+  soles = result.initial_soles_;
+  const auto stepTime = [&](int i) { return step_times[static_cast<std::size_t>(i)]; };
   double t = 0.0;
   auto add = [&](PhaseType type, double duration, int step_index, const Eigen::Vector3d& zmp_begin,
                  const Eigen::Vector3d& zmp_end) -> Phase& {
@@ -121,11 +139,21 @@ std::string GaitPlan::build(const Eigen::Isometry3d& left_sole, const Eigen::Iso
   // when the feet stand at different heights (the higher leg bends instead). Each change between
   // two phases is a quintic spread over both of them, so the COG rises or sinks gently (a 0.08 m
   // step within a 0.16 s double support alone would need ~2 g).
+  // A single support is lowered for the reach of its swing target, a double support for the span
+  // of its soles (see GaitParameters::reach_drop_start).
+  const auto reachDrop = [&](const Eigen::Isometry3d& a, const Eigen::Isometry3d& b) {
+    const double span = (a.translation() - b.translation()).head<2>().norm();
+    return parameters.reach_drop_gain * std::max(0.0, span - parameters.reach_drop_start);
+  };
   auto& phases = result.phases_;
   for (Phase& phase : phases) {
-    phase.height_target = phase.type == PhaseType::kSingleSupport
-                              ? phase.sole_begin[index(otherLeg(phase.swing_leg))].translation().z()
-                              : std::min(phase.sole_begin[0].translation().z(), phase.sole_begin[1].translation().z());
+    if (phase.type == PhaseType::kSingleSupport) {
+      const Eigen::Isometry3d& support = phase.sole_begin[index(otherLeg(phase.swing_leg))];
+      phase.height_target = support.translation().z() - reachDrop(support, phase.swing_target);
+    } else {
+      phase.height_target = std::min(phase.sole_begin[0].translation().z(), phase.sole_begin[1].translation().z()) -
+                            reachDrop(phase.sole_begin[0], phase.sole_begin[1]);
+    }
   }
   plan = std::move(result);
   return "";

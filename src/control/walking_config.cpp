@@ -149,7 +149,11 @@ WalkingControllerConfig parseWalkingControllerConfig(const std::string& yaml, co
             .number("start_hold_time", c.gait.start_hold_time)
             .number("initial_double_support_time", c.gait.initial_double_support_time)
             .number("final_double_support_time", c.gait.final_double_support_time)
-            .number("settle_time", c.gait.settle_time);
+            .number("settle_time", c.gait.settle_time)
+            .number("max_swing_speed", c.gait.max_swing_speed)
+            .number("max_swing_yaw_rate", c.gait.max_swing_yaw_rate)
+            .number("reach_drop_start", c.gait.reach_drop_start)
+            .number("reach_drop_gain", c.gait.reach_drop_gain);
       })
       .section("stance", [&](Section& s) {
         s.number("max_linear_velocity", c.stance.max_linear_velocity)

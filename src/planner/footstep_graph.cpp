@@ -147,7 +147,8 @@ bool FootstepGraph::closingStep(const GoalStance& goal, const FootPose2D& from, 
   const LatticeState& target = goal.snapped[i];
   if (!withinStepLimits(model_, from, pose(target), swing)) return false;
   const Foothold& f = foothold(target.ix, target.iy, target.heading);
-  if (!f.valid() || !stepHeightAllowed(z_from, f.z)) return false;
+  const StepOffset offset = relativeStep(from, pose(target), swing);
+  if (!f.valid() || !stepHeightAllowed(z_from, f.z, offset.dx)) return false;
   *state = target;
   *cost = stepCost(parameters_.safety_weight, f.safety_cost);
   return true;

@@ -148,6 +148,11 @@ FootstepModel parseFootstepModel(const std::string& yaml_text, const std::string
   model.limits.max_step_up = required(limits, "max_step_up", lw);
   model.limits.max_step_down = required(limits, "max_step_down", lw);
   model.limits.min_sole_gap = limits["min_sole_gap"] ? required(limits, "min_sole_gap", lw) : 0.0;
+  model.limits.max_stride_with_height = limits["max_stride_with_height"]
+                                            ? required(limits, "max_stride_with_height", lw)
+                                            : model.limits.max_forward;
+  if (limits["height_change_threshold"])
+    model.limits.height_change_threshold = required(limits, "height_change_threshold", lw);
   // Swing clearance (optional section; absent keys keep their defaults).
   if (const YAML::Node swing = root["swing"]) {
     const std::string ww = source_name + ": swing";

@@ -45,7 +45,8 @@ LatticeSuccessors::LatticeSuccessors(const FootstepModel& model, double resoluti
           }
         }
         if (!std::isfinite(best) || !seen.insert({best_x, best_y, dh}).second) continue;
-        list.push_back({static_cast<std::int16_t>(best_x), static_cast<std::int16_t>(best_y), static_cast<std::int16_t>(dh)});
+        list.push_back({static_cast<std::int16_t>(best_x), static_cast<std::int16_t>(best_y), static_cast<std::int16_t>(dh),
+                        static_cast<float>(relativeStep(stance, {best_x * resolution, best_y * resolution, (h + dh) * dtheta}, swing).dx)});
         one_step_reach_ = std::max(one_step_reach_, resolution * std::hypot(best_x, best_y));
       }
     }

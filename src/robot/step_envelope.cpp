@@ -10,7 +10,8 @@ namespace safe_locomotion::robot {
 
 std::string validate(const StepEnvelope& e) {
   const double values[] = {e.max_forward, e.max_backward, e.min_lateral, e.max_lateral, e.max_turn_out,
-                           e.max_turn_in, e.max_step_up, e.max_step_down, e.min_sole_gap};
+                           e.max_turn_in, e.max_step_up, e.max_step_down, e.min_sole_gap,
+                           e.max_stride_with_height, e.height_change_threshold};
   for (double v : values)
     if (!std::isfinite(v) || v < 0.0) return "step envelope: every limit must be finite and >= 0";
   if (e.min_lateral > e.max_lateral) return "step envelope: min_lateral must be <= max_lateral";
@@ -23,7 +24,8 @@ void loadStepEnvelope(const std::string& path, StepEnvelope& envelope) {
   const YAML::Node limits = r.root()["limits"];
   if (!limits) return;
   r.expectKeys(limits, "limits", {"max_forward", "max_backward", "min_lateral", "max_lateral", "max_turn_out_deg",
-                                  "max_turn_in_deg", "max_step_up", "max_step_down", "min_sole_gap"});
+                                  "max_turn_in_deg", "max_step_up", "max_step_down", "min_sole_gap",
+                                  "max_stride_with_height", "height_change_threshold"});
   StepEnvelope e = envelope;
   r.read(limits, "max_forward", "limits", e.max_forward);
   r.read(limits, "max_backward", "limits", e.max_backward);
@@ -37,8 +39,14 @@ void loadStepEnvelope(const std::string& path, StepEnvelope& envelope) {
   r.read(limits, "max_step_up", "limits", e.max_step_up);
   r.read(limits, "max_step_down", "limits", e.max_step_down);
   r.read(limits, "min_sole_gap", "limits", e.min_sole_gap);
+  r.read(limits, "max_stride_with_height", "limits", e.max_stride_with_height);
+  r.read(limits, "height_change_threshold", "limits", e.height_change_threshold);
   if (const std::string error = validate(e); !error.empty()) r.fail(limits, "limits", error);
   envelope = e;
+}
+
+bool strideAllowed(const StepEnvelope& e, double dx, double dz, double tolerance) {
+  return std::abs(dz) <= e.height_change_threshold || std::abs(dx) <= e.max_stride_with_height + tolerance;
 }
 
 StepOffset3D stepOffset(Leg swing, const Eigen::Isometry3d& stance_sole, const Eigen::Isometry3d& target) {
@@ -75,6 +83,9 @@ std::string checkStep(const StepEnvelope& e, Leg swing, const Eigen::Isometry3d&
     why << o.dz << " m up, more than max_step_up " << e.max_step_up << " m";
   } else if (-o.dz > e.max_step_down + tolerance) {
     why << -o.dz << " m down, more than max_step_down " << e.max_step_down << " m";
+  } else if (!strideAllowed(e, o.dx, o.dz, tolerance)) {
+    why << std::abs(o.dx) << " m stride with " << o.dz << " m up, more than max_stride_with_height "
+        << e.max_stride_with_height << " m";
   }
   return why.str();
 }

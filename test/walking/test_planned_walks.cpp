@@ -8,6 +8,8 @@
 //   the other from where the last walk ended;
 // - fig6.yaml and fig9.yaml with Table IV's costs (the crossing on the metal frame);
 // - footholds at different heights (0.05 m and 0.10 m blocks on the way).
+// PLANNED_WALKS_VERBOSE=1 prints every planned step's offset from the stance foot, the ticks the
+// leg IK failed, and every landing's error.
 #include "planner_scenes.hpp"
 #include "safe_locomotion/planner/footstep_planner.hpp"
 #include "safe_locomotion/planner/planner_parameters.hpp"
@@ -18,6 +20,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdlib>
 #include <iostream>
 
 namespace safe_locomotion::walking_test {
@@ -58,18 +61,39 @@ WalkFigures planAndWalk(WalkingRig& rig, pl::FootstepPlanner& planner, const ter
   std::vector<Eigen::Isometry3d> on_map;
   std::vector<sc::Footstep> steps;
   const Eigen::Isometry3d odom_from_map = rig.odomFromMap();
+  const bool verbose = std::getenv("PLANNED_WALKS_VERBOSE") != nullptr;
+  std::array<Eigen::Isometry3d, 2> at = soles;
   for (const pl::PlannedFootstep& f : plan.full_plan) {
     on_map.push_back(sole3D(f));
     steps.push_back({f.leg, odom_from_map * on_map.back(), 0.0, f.swing_height});
+    if (verbose) {
+      const robot::StepOffset3D o = robot::stepOffset(f.leg, at[index(otherLeg(f.leg))], on_map.back());
+      const double travel = (on_map.back().translation() - at[index(f.leg)].translation()).norm();
+      std::cout << what << " step " << on_map.size() - 1 << " " << toString(f.leg) << ": dx " << o.dx << " lateral "
+                << o.lateral << " turn " << o.turn * 180 / M_PI << " dz " << o.dz << " travel " << travel << "\n";
+    }
+    at[index(f.leg)] = on_map.back();
   }
+  long ik_failures = 0;
+  double first_failure = -1.0;
+  rig.on_tick = [&](const sc::ControllerOutput& o) {
+    if (!o.ik_ok && ik_failures++ == 0) first_failure = rig.sim().time();
+  };
+  const double start_time = rig.sim().time();
   EXPECT_TRUE(rig.walk(steps, 30.0 + 2.0 * static_cast<double>(steps.size())))
       << what << ": " << rig.lastOutcome().status.message;
+  rig.on_tick = nullptr;
+  if (verbose)
+    std::cout << what << ": " << ik_failures << " ticks without IK, first " << first_failure - start_time << " s into the walk\n";
   for (const Landing& l : rig.landings()) {
     const double error = (l.truth.translation() - on_map[static_cast<std::size_t>(l.index)].translation()).norm();
     EXPECT_LT(error, kMaxError) << what << ", step " << l.index << " of " << steps.size() << ": landed "
                                 << l.truth.translation().transpose() << " planned "
                                 << on_map[static_cast<std::size_t>(l.index)].translation().transpose();
     figures.worst = std::max(figures.worst, error);
+    if (verbose)
+      std::cout << what << " landed " << l.index << ": " << error * 1000 << " mm, relative " << l.relativeError() * 1000
+                << " mm, z " << l.truth.translation().z() << "\n";
   }
   figures.steps = static_cast<int>(rig.landings().size());
   EXPECT_EQ(figures.steps, static_cast<int>(steps.size())) << what;

@@ -15,7 +15,8 @@ namespace safe_locomotion::control {
 struct Footstep {
   Leg leg{Leg::kLeft};
   Eigen::Isometry3d sole{Eigen::Isometry3d::Identity()};  ///< target sole pose [m]
-  double step_time{0.0};     ///< this step's duration, single support and the double support before it [s]; 0: the gait's
+  double step_time{0.0};     ///< this step's duration, single support and the double support before it [s]; 0: the gait's.
+                             ///< Either is lengthened to the step's minimumStepTime() (timing adaptation)
   double swing_height{0.0};  ///< this step's swing apex above the higher foothold [m]; 0: the gait's
 };
 
@@ -35,7 +36,20 @@ struct GaitParameters {
   double initial_double_support_time{0.8}; ///< ZMP from between the feet to the first support foot [s], > 0
   double final_double_support_time{0.8};   ///< ZMP from the last support foot to between the feet [s], > 0
   double settle_time{1.6};                 ///< hold between the feet at the end, COG settles [s], >= 0
+  /// Timing adaptation for large steps: a swing is given at least the time its sole needs to travel
+  /// at this speed and to turn at max_swing_yaw_rate (0 switches each off).
+  double max_swing_speed{0.0};             ///< swing sole speed, start to target, averaged over the swing [m/s], >= 0
+  double max_swing_yaw_rate{0.0};          ///< swing sole yaw rate, averaged over the swing [rad/s], >= 0
+  /// Reach: where the soles of a phase are further apart horizontally than reach_drop_start, the COG
+  /// is lowered by reach_drop_gain per metre beyond it, so the legs reach a long step without
+  /// stretching (a lower COG everywhere bends the knees too far on a block). 0 gain: constant height.
+  double reach_drop_start{0.0};            ///< [m], >= 0
+  double reach_drop_gain{0.0};             ///< [-], >= 0
 };
+
+/// The shortest step time (double support + swing) `parameters` allow for a swing from `from` to
+/// `to`: the swing lasts at least |travel| / max_swing_speed and |yaw change| / max_swing_yaw_rate [s].
+double minimumStepTime(const Eigen::Isometry3d& from, const Eigen::Isometry3d& to, const GaitParameters& parameters);
 
 /// Empty string when valid, else a sentence saying which parameter is wrong.
 std::string validate(const GaitParameters& parameters);

@@ -112,9 +112,9 @@ class FootstepGraph {
   /// Nearest lattice state of a pose; false when off the map.
   bool snap(const FootPose2D& pose, Leg leg, LatticeState* state) const;
   /// True when stepping from height z_from to z_to [m] respects the step-up/down limits.
-  bool stepHeightAllowed(float z_from, float z_to) const {
+  bool stepHeightAllowed(float z_from, float z_to, double forward) const {
     const float dz = z_to - z_from;
-    return dz <= max_step_up_ && -dz <= max_step_down_;
+    return dz <= max_step_up_ && -dz <= max_step_down_ && robot::strideAllowed(model_.limits, forward, dz);
   }
 
   /// Calls visit(state, foothold, cost) for every allowed step from lattice state `from` (of height
@@ -208,7 +208,7 @@ void FootstepGraph::forEachSuccessor(const LatticeState& from, float z_from, Vis
     next.leg = swing;
     if (!map_->contains(next.ix, next.iy)) continue;
     const Foothold& f = foothold(next.ix, next.iy, next.heading);
-    if (!f.valid() || !stepHeightAllowed(z_from, f.z)) continue;
+    if (!f.valid() || !stepHeightAllowed(z_from, f.z, step.forward)) continue;
     visit(next, f, stepCost(parameters_.safety_weight, f.safety_cost));
   }
 }
@@ -226,7 +226,8 @@ void FootstepGraph::forEachStartSuccessor(const FootPose2D& stance, Leg stance_l
     if (!snap(nominal, swing, &next)) continue;
     if (!withinStepLimits(model_, stance, pose(next), swing)) continue;
     const Foothold& f = foothold(next.ix, next.iy, next.heading);
-    if (!f.valid() || !stepHeightAllowed(z_from, f.z)) continue;
+    const StepOffset offset = relativeStep(stance, pose(next), swing);
+    if (!f.valid() || !stepHeightAllowed(z_from, f.z, offset.dx)) continue;
     visit(next, f, stepCost(parameters_.safety_weight, f.safety_cost));
   }
 }

@@ -42,6 +42,7 @@ struct FootstepModel {
   SwingLimits swing;                   ///< swing clearance
 };
 
+
 /// Empty string when valid (positive sizes, ordered limits, successors inside the limits), else why.
 std::string validate(const FootstepModel& model);
 

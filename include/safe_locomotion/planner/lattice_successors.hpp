@@ -14,6 +14,7 @@ struct LatticeStep {
   std::int16_t dx;        ///< cells along the map's x
   std::int16_t dy;        ///< cells along the map's y
   std::int16_t dheading;  ///< heading index change
+  float forward;          ///< the snapped step's dx in the stance foot's frame [m]
 };
 
 class LatticeSuccessors {

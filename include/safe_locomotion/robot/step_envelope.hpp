@@ -25,6 +25,10 @@ struct StepEnvelope {
   double max_step_up{0.10};    ///< [m]
   double max_step_down{0.10};  ///< [m]
   double min_sole_gap{0.0};    ///< the two soles' rectangles keep at least this distance [m]
+  /// Combined limit: a step up or down by more than height_change_threshold goes at most this far
+  /// forward or backward [m] (= max_forward: no combined limit).
+  double max_stride_with_height{0.30};
+  double height_change_threshold{0.02};  ///< [m]
 };
 
 /// Empty when consistent (finite, ordered, non-negative), else the first reason.
@@ -42,6 +46,10 @@ struct StepOffset3D {
   double dz{0.0};       ///< up [m]
 };
 StepOffset3D stepOffset(Leg swing, const Eigen::Isometry3d& stance_sole, const Eigen::Isometry3d& target);
+
+/// The combined stride-and-height limit: false when the step goes up or down by more than
+/// height_change_threshold and further than max_stride_with_height (+ tolerance) forward or back.
+bool strideAllowed(const StepEnvelope& envelope, double dx, double dz, double tolerance = 0.0);
 
 /// "" when `target` for the `swing` leg is inside the envelope around `stance_sole` (with
 /// `tolerance` [m] and tolerance / 0.1 m [rad] of slack for a measured stance), else which limit it
