@@ -26,4 +26,3 @@ endif()
 add_executable(walking_bench bench/walking_bench.cpp)
 target_link_libraries(walking_bench ${PROJECT_NAME}_test_support)
 install(TARGETS walking_bench RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
-

@@ -42,7 +42,6 @@ struct FootstepModel {
   SwingLimits swing;                   ///< swing clearance
 };
 
-
 /// Empty string when valid (positive sizes, ordered limits, successors inside the limits), else why.
 std::string validate(const FootstepModel& model);
 
