@@ -1,9 +1,9 @@
 # Walking and stance control in simulation: the controller host driving the simulated robot through
 # the robot interface, with one shared rig (test/support) for the tests and the bench. ROS-free;
 # run from the package root.
-add_library(${PROJECT_NAME}_test_support STATIC test/support/walking_rig.cpp)
+add_library(${PROJECT_NAME}_test_support STATIC test/support/walking_rig.cpp test/support/planned_walk.cpp)
 target_include_directories(${PROJECT_NAME}_test_support PUBLIC test/support)
-target_link_libraries(${PROJECT_NAME}_test_support PUBLIC ${PROJECT_NAME}_control ${PROJECT_NAME}_sim)
+target_link_libraries(${PROJECT_NAME}_test_support PUBLIC ${PROJECT_NAME}_control ${PROJECT_NAME}_sim ${PROJECT_NAME}_planner)
 
 if(CATKIN_ENABLE_TESTING)
   catkin_add_gtest(test_walking_controller test/walking/test_walking_controller.cpp WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
@@ -19,6 +19,10 @@ if(CATKIN_ENABLE_TESTING)
   # the walk-every-plan work, not yet passing, so built for scripts/soak --planned and not registered.
   catkin_add_executable_with_gtest(planned_walks_check test/walking/test_planned_walks.cpp EXCLUDE_FROM_ALL)
   target_link_libraries(planned_walks_check ${PROJECT_NAME}_test_support ${PROJECT_NAME}_planner)
+  # The planned walks that pass today (Fig. 6 on the metal frame), in the suite.
+  catkin_add_gtest(test_walking_planned test/walking/test_planned_walks.cpp WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+  target_link_libraries(test_walking_planned ${PROJECT_NAME}_test_support ${PROJECT_NAME}_planner)
+  target_compile_definitions(test_walking_planned PRIVATE PLANNED_WALKS_PASSING_ONLY)
 endif()
 
 # Benchmark (plain executable; run from the package root of a Release build): walking speed, sole

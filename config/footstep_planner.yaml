@@ -14,6 +14,7 @@ support_tolerance: 0.015    # a cell supports the sole when within this of the s
 min_supported_fraction: 0.9 # share of the sole area that must be supported (0, 1]
 max_tilt: 0.26              # largest sole plane tilt [rad]
 max_roughness: 0.02         # largest height deviation under the sole [m]
+obstacle_margin: 0.02       # a foothold keeps this far from anything higher than it (block edges, debris), for landing errors [m], in [0, 0.2]
 min_label_confidence: 0.5   # cells with less label confidence count as unknown [0, 1]
 unknown_fraction: 0.2       # a foothold is unknown when this share of its supporting cells is unknown (0, 1]
 unknown_cost: 0.0           # safety cost assumed for unknown footholds [-]; the paper's default safety cost is 0

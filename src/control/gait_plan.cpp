@@ -136,7 +136,8 @@ std::string GaitPlan::build(const Eigen::Isometry3d& left_sole, const Eigen::Iso
   add(PhaseType::kSettle, parameters.settle_time, n, midpoint(soles), midpoint(soles));
   // Ground height for the COG: each phase's target is its support sole's height in single support
   // and the LOWER sole's in double support, so neither leg is stretched beyond its nominal length
-  // when the feet stand at different heights (the higher leg bends instead). Each change between
+  // when the feet stand at different heights (the higher leg bends instead; where its ankle would
+  // leave its range, the walking controller raises the COG). Each change between
   // two phases is a quintic spread over both of them, so the COG rises or sinks gently (a 0.08 m
   // step within a 0.16 s double support alone would need ~2 g).
   // A single support is lowered for the reach of its swing target, a double support for the span

@@ -11,6 +11,19 @@ namespace {
 
 // A landed sole is measured this long after its planned touch-down, once the rubber has settled [s].
 constexpr double kLandingSettleTime = 0.1;
+// Reach guard: a leg is kept this much shorter than straight (the knee keeps a little bend, away
+// from the singularity); the COG sinks at most max_reach_drop, at reach_drop_rate, and rises back
+// at a tenth of it [m, m, m/s].
+constexpr double kReachMargin = 0.01;
+constexpr double kMaxReachDrop = 0.08;
+constexpr double kReachDropRate = 0.25;
+// Joint-limit fallback: where the IK still fails (a knee bent so far that the ankle leaves its
+// range, a swing foot lifted high onto a step), the COG height is searched in steps of
+// kHeightSearchStep up to kMaxHeightOffset either way for the nearest solvable one, and the offset
+// relaxes back to none at kHeightRelaxRate [m, m, m/s].
+constexpr double kHeightSearchStep = 0.001;
+constexpr double kMaxHeightOffset = 0.05;
+constexpr double kHeightRelaxRate = 0.01;
 
 StanceParameters stanceParameters(const WalkingControllerConfig& config) {
   StanceParameters p = config.stance;
@@ -82,6 +95,8 @@ std::string WalkingController::initialize(const MeasuredState& measured) {
   sole_size_ = measured.feet[0].sole_size;
   output_.joints = measured.joints;
   filtered_load_ = {0.0, 0.0};  // ramps up over filter_time from the posture the robot stands in
+  reach_drop_ = 0.0;
+  height_offset_ = 0.0;
   sole_tilt_ = {Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero()};
   mode_ = ControllerMode::kStanding;
   return "";
@@ -249,6 +264,57 @@ BodyIkResult WalkingController::solveIk(const BodyTarget& target) const {
   return result;
 }
 
+BodyTarget WalkingController::keepInReach(const BodyTarget& target) {
+  const Eigen::Isometry3d waist = waistPose(target, mass_.empty() ? body_.cog_in_waist : mass_.cogInWaist(output_.joints));
+  double needed = 0.0;
+  for (std::size_t j = 0; j < 2; ++j) {
+    const LegGeometry& leg = body_.legs[j];
+    const Eigen::Vector3d hip = waist * (leg.hip_offset + leg.hip_yaw_to_roll + leg.hip_roll_to_pitch);
+    const Eigen::Vector3d ankle = target.sole[j] * Eigen::Vector3d(-(leg.ankle_to_sole + leg.ankle_pitch_to_roll));
+    const double length = leg.thigh.norm() + leg.shank.norm() - kReachMargin;
+    const double across = (hip - ankle).head<2>().norm();
+    if (across >= length) continue;  // out of reach at any height: the IK reports it
+    needed = std::max(needed, (hip.z() - ankle.z()) - std::sqrt(length * length - across * across));
+  }
+  needed = std::min(needed, kMaxReachDrop);
+  const double up = kReachDropRate * dt();
+  reach_drop_ = std::clamp(needed, reach_drop_ - 0.1 * up, reach_drop_ + up);
+  BodyTarget lowered = target;
+  lowered.cog.z() -= reach_drop_;
+  return lowered;
+}
+
+BodyIkResult WalkingController::solveIkWithinLimits(BodyTarget& commanded) {
+  const auto at = [&](double offset, BodyTarget* target) {
+    *target = commanded;
+    target->cog.z() += offset;
+    return solveIk(*target);
+  };
+  BodyTarget target;
+  const double relax = kHeightRelaxRate * dt();
+  const double relaxed = height_offset_ > 0.0 ? std::max(0.0, height_offset_ - relax) : std::min(0.0, height_offset_ + relax);
+  BodyIkResult ik = at(relaxed, &target);
+  if (ik.ok()) {
+    height_offset_ = relaxed;
+    commanded = target;
+    return ik;
+  }
+  const int steps = static_cast<int>(kMaxHeightOffset / kHeightSearchStep);
+  for (int k = 1; k <= steps; ++k) {
+    for (double sign : {1.0, -1.0}) {
+      const double offset = height_offset_ + sign * k * kHeightSearchStep;
+      if (std::abs(offset) > kMaxHeightOffset) continue;
+      BodyIkResult found = at(offset, &target);
+      if (!found.ok()) continue;
+      height_offset_ = offset;
+      commanded = target;
+      return found;
+    }
+  }
+  at(height_offset_, &commanded);
+  return ik;
+}
+
 void WalkingController::setMassModel(BodyMassModel mass) { mass_ = std::move(mass); }
 
 const ControllerOutput& WalkingController::update(const MeasuredState& measured) {
@@ -264,8 +330,8 @@ const ControllerOutput& WalkingController::update(const MeasuredState& measured)
   } else {
     current_ = stance_.step();
   }
-  const BodyTarget commanded = compensateTilt(measured, compensateCompliance(current_));
-  BodyIkResult ik = solveIk(commanded);
+  BodyTarget commanded = keepInReach(compensateTilt(measured, compensateCompliance(current_)));
+  BodyIkResult ik = solveIkWithinLimits(commanded);
   landing_.apply(dt(), commanded, {measured.feet[0].sole_pose, measured.feet[1].sole_pose}, measured.joints, body_,
                  config_.ik, &ik);
   output_.target = current_;

@@ -21,6 +21,7 @@ const char* verdictName(FootholdVerdict verdict) {
     case FootholdVerdict::kTooRough: return "too rough";
     case FootholdVerdict::kTooDangerous: return "safety cost above c_max";
     case FootholdVerdict::kFreeObject: return "on a free object";
+    case FootholdVerdict::kObstructed: return "too close to a higher surface";
   }
   return "?";
 }
@@ -44,6 +45,7 @@ void FootstepGraph::setTerrain(const terrain::TerrainMap* map, const terrain::Sa
     map_ = map;  // possibly a copy of the same content
     evaluator_->setMap(map);
     corridor_.setMap(map);
+    margin_.setMap(map);
     return;
   }
   if (!footprints_ || std::abs(map->resolution() - resolution_) > 1e-12) {
@@ -56,6 +58,7 @@ void FootstepGraph::setTerrain(const terrain::TerrainMap* map, const terrain::Sa
   evaluator_->setMap(map);
   evaluator_->setCosts(costs);
   corridor_.setMap(map);
+  margin_.setMap(map);
   cache_index_.assign(map->cellCount() * static_cast<std::size_t>(parameters_.heading_count), kNotCached);
   cache_.clear();
   cached_version_ = map->version();
@@ -90,8 +93,19 @@ Foothold FootstepGraph::evaluate(int ix, int iy, int heading) {
   else if (g.roughness > parameters_.max_roughness) f.verdict = FootholdVerdict::kTooRough;
   else if (g.on_free_object && parameters_.avoid_free_objects) f.verdict = FootholdVerdict::kFreeObject;
   else if (s.safety_cost > parameters_.max_safety_cost) f.verdict = FootholdVerdict::kTooDangerous;
+  else if (obstructed(ix, iy, heading, g)) f.verdict = FootholdVerdict::kObstructed;
   else f.verdict = FootholdVerdict::kValid;
   return f;
+}
+
+bool FootstepGraph::obstructed(int ix, int iy, int heading, const terrain::SoleGeometry& g) const {
+  if (parameters_.obstacle_margin <= 0.0) return false;
+  const Eigen::Vector2d c = map_->cellCenter(ix, iy);
+  const double yaw = 2.0 * M_PI * heading / parameters_.heading_count;
+  const double top = margin_.highest(c.x(), c.y(), yaw, c.x(), c.y(), yaw);
+  // The grown sole on the foothold's own plane rises by the tilt over its half diagonal.
+  const double reach = 0.5 * std::hypot(model_.sole.length, model_.sole.width) + parameters_.obstacle_margin;
+  return top > g.height + parameters_.support.support_tolerance + std::tan(g.tilt) * reach;
 }
 
 Foothold FootstepGraph::footholdAt(const FootPose2D& pose) {

@@ -44,6 +44,8 @@ std::string validate(const PlannerParameters& p) {
   if (!(p.min_supported_fraction > 0.0 && p.min_supported_fraction <= 1.0)) return "min_supported_fraction must be in (0, 1]";
   if (!finite(p.max_tilt) || p.max_tilt < 0.0 || p.max_tilt >= M_PI / 2) return "max_tilt must be in [0, pi/2) [rad]";
   if (!finite(p.max_roughness) || p.max_roughness < 0.0) return "max_roughness must be finite and >= 0 [m]";
+  if (!finite(p.obstacle_margin) || p.obstacle_margin < 0.0 || p.obstacle_margin > 0.2)
+    return "obstacle_margin must be in [0, 0.2] [m]";
   if (p.heading_count < 4 || p.heading_count > 256) return "heading_count must be in [4, 256]";
   if (!finite(p.goal_position_tolerance) || p.goal_position_tolerance <= 0.0) {
     return "goal_position_tolerance must be finite and > 0 [m]";
@@ -83,6 +85,7 @@ PlannerParameters parsePlannerParameters(const std::string& yaml_text, const std
   read("min_supported_fraction", &p.min_supported_fraction);
   read("max_tilt", &p.max_tilt);
   read("max_roughness", &p.max_roughness);
+  read("obstacle_margin", &p.obstacle_margin);
   read("avoid_free_objects", &p.avoid_free_objects);
   read("heading_count", &p.heading_count);
   read("goal_position_tolerance", &p.goal_position_tolerance);

@@ -94,6 +94,37 @@ TEST(GaitPlan, ReferenceZmpStartsAndEndsBetweenTheFeetAndSitsOnTheSupportSole) {
   EXPECT_LT((mid.zmp - Eigen::Vector3d(0.1, 0.0, 0.0)).norm(), 1e-12);
 }
 
+TEST(GaitPlan, LargeStepsGetMoreTimeAndFarApartSolesALowerCog) {
+  sc::GaitParameters p;
+  p.max_swing_speed = 0.625;
+  p.max_swing_yaw_rate = 0.6;
+  p.reach_drop_start = 0.36;
+  p.reach_drop_gain = 0.8;
+  // A short step (default time), a 0.60 m travel (0.30 m stride), a 40 deg turn of the swing sole.
+  const std::vector<sc::Footstep> steps{{sc::Leg::kRight, sole(0.1, -0.1)},
+                                        {sc::Leg::kLeft, sole(0.6, 0.1)},
+                                        {sc::Leg::kRight, sole(0.4, -0.1, 0.0, 40 * M_PI / 180)}};
+  EXPECT_DOUBLE_EQ(sc::minimumStepTime(sole(0, 0.1), sole(0.6, 0.1), p), 0.6 / 0.625 / 0.8);
+  sc::GaitPlan plan;
+  ASSERT_EQ(sc::GaitPlan::build(sole(0, 0.1), sole(0, -0.1), steps, p, plan), "");
+  std::vector<double> swings;
+  for (const sc::GaitPlan::Phase& phase : plan.phases())
+    if (phase.type == sc::GaitPlan::PhaseType::kSingleSupport) swings.push_back(phase.end - phase.begin);
+  ASSERT_EQ(swings.size(), 3u);
+  EXPECT_NEAR(swings[0], p.step_time * (1 - p.double_support_ratio), 1e-12);
+  EXPECT_NEAR(swings[1], 0.6 / 0.625, 1e-12);  // the left sole travels 0.6 m
+  EXPECT_NEAR(swings[2], 40 * M_PI / 180 / 0.6, 1e-12);
+  // Soles 0.41 m apart: the single support reaching there and the double support after it are
+  // 0.04 m lower; soles 0.2 m apart keep the nominal height.
+  sc::GaitPlan wide;
+  ASSERT_EQ(sc::GaitPlan::build(sole(0, 0.1), sole(0, -0.1), {{sc::Leg::kRight, sole(0.3, -0.18)}}, p, wide), "");
+  const double drop = 0.8 * (std::hypot(0.3, 0.28) - 0.36);
+  EXPECT_NEAR(wide.groundHeight(0.0), 0.0, 1e-12);
+  EXPECT_NEAR(wide.groundHeight(wide.landingTime(0)), -drop, 1e-12);
+  p.reach_drop_gain = 1.5;
+  EXPECT_NE(sc::validate(p), "");
+}
+
 TEST(GaitPlan, BadInputIsRejectedAndLeavesThePlanUnchanged) {
   sc::GaitPlan plan;
   ASSERT_EQ(sc::GaitPlan::build(sole(0, 0.1), sole(0, -0.1), {{sc::Leg::kRight, sole(0.2, -0.1)}}, {}, plan), "");

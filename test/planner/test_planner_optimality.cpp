@@ -124,6 +124,9 @@ TEST(PlannerOptimality, AStarCostEqualsExhaustiveDijkstra) {
       p.safety_weight = w_s;
       p.time_limit = 30.0;
       p.max_expansions = 5000000;
+      // The small maps are crowded with blocks: a margin around each foothold leaves too few of them
+      // solvable (it only removes footholds, the same for A* and the reference).
+      p.obstacle_margin = 0.0;
       FootstepGraph reference_graph(model, p);
       std::size_t settled = 0;
       const double optimum = exhaustiveDijkstra(reference_graph, map, costs, request, &settled);

@@ -141,3 +141,22 @@ TEST(SwingClearance, AClosedTallWallIsNeverSteppedOver) {
   for (const PlannedFootstep& s : none.full_plan) EXPECT_LT(s.pose.x, 1.0) << describe(none);
   checkApexes(none, closed);
 }
+
+TEST(SwingClearance, AFootholdKeepsItsMarginFromAHigherSurface) {
+  WallWorld w(0.10, 1.0);  // the wall's face at x = 0.98
+  const auto verdictAt = [&](double x, double margin) {
+    PlannerParameters p = patient();
+    p.obstacle_margin = margin;
+    FootstepGraph graph(w.model, p);
+    graph.setTerrain(&w.map, w.costs);
+    return graph.footholdAt({x, 0.1, 0.0}).verdict;
+  };
+  // The toe 2 cm (+- a cell's snapping) from the wall: a foothold without margin, not with 4 cm.
+  EXPECT_EQ(verdictAt(0.85, 0.0), FootholdVerdict::kValid);
+  EXPECT_EQ(verdictAt(0.85, 0.04), FootholdVerdict::kObstructed);
+  // 12 cm away it is a foothold either way.
+  EXPECT_EQ(verdictAt(0.75, 0.04), FootholdVerdict::kValid);
+  PlannerParameters bad = patient();
+  bad.obstacle_margin = -0.01;
+  EXPECT_FALSE(validate(bad).empty());
+}

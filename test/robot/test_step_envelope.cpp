@@ -29,6 +29,21 @@ TEST(StepEnvelope, ReadFromTheFootstepModelFile) {
   EXPECT_NEAR(e.max_turn_out, 20 * M_PI / 180, 1e-12);
   EXPECT_DOUBLE_EQ(e.max_step_up, 0.10);
   EXPECT_DOUBLE_EQ(e.max_step_down, 0.10);
+  EXPECT_DOUBLE_EQ(e.max_stride_with_height, 0.25);
+  EXPECT_DOUBLE_EQ(e.height_change_threshold, 0.02);
+}
+
+TEST(StepEnvelope, AStepUpOrDownStridesAtMostMaxStrideWithHeight) {
+  StepEnvelope e;
+  e.max_stride_with_height = 0.25;
+  const Eigen::Isometry3d stance = pose(0.0, 0.1, 0.0, 0.0);
+  const auto right = [](double dx, double dz) { return pose(dx, -0.1, dz, 0.0); };
+  EXPECT_EQ(checkStep(e, Leg::kRight, stance, right(0.30, 0.02)), "");  // within the threshold: a flat step
+  EXPECT_EQ(checkStep(e, Leg::kRight, stance, right(0.25, 0.10)), "");
+  EXPECT_EQ(checkStep(e, Leg::kRight, stance, right(-0.15, -0.10)), "");
+  EXPECT_NE(checkStep(e, Leg::kRight, stance, right(0.26, 0.05)).find("max_stride_with_height"), std::string::npos);
+  EXPECT_NE(checkStep(e, Leg::kRight, stance, right(0.28, -0.04)).find("max_stride_with_height"), std::string::npos);
+  EXPECT_TRUE(strideAllowed(e, 0.26, 0.05, 0.02));  // a measured stance's slack
 }
 
 TEST(StepEnvelope, EachLimitMirroredPerLegInTheStanceFrame) {

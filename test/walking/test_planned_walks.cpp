@@ -1,5 +1,6 @@
-// The planner's own plans, walked (not yet passing: built for scripts/soak --planned, not in the
-// test suite; see the walk-every-plan issue): the footstep planner (config/chidori_footsteps.yaml, the same
+// The planner's own plans, walked. Not all pass yet (see the walk-every-plan issue): the whole set
+// is planned_walks_check (scripts/soak --planned); test_walking_planned, in the test suite, runs the
+// Fig. 6 crossing, which does: the footstep planner (config/chidori_footsteps.yaml, the same
 // step envelope the controller checks) plans on the scenario's terrain with every cost known, and
 // the controller host walks the whole plan in simulation, planned on the map and walked in odom
 // through chidori_sim's perfect localisation. No fall, every landing within 2 cm of its footstep
@@ -14,6 +15,7 @@
 #include "safe_locomotion/planner/footstep_planner.hpp"
 #include "safe_locomotion/planner/planner_parameters.hpp"
 #include "safe_locomotion/terrain/scenario_rasterizer.hpp"
+#include "planned_walk.hpp"
 #include "walking_rig.hpp"
 
 #include <gtest/gtest.h>
@@ -34,70 +36,17 @@ struct WalkFigures {
   double worst{0.0};  // [m]
 };
 
-pl::FootPose2D pose2D(const Eigen::Isometry3d& sole) {
-  return {sole.translation().x(), sole.translation().y(), yawOf(sole)};
-}
-
-Eigen::Isometry3d sole3D(const pl::PlannedFootstep& f) {
-  Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
-  pose.translation() << f.pose.x, f.pose.y, f.z;
-  pose.linear() = f.orientation.normalized().toRotationMatrix();
-  return pose;
-}
-
 // Plans from where the robot stands to `goal` and walks the full plan; gtest failures inside.
-WalkFigures planAndWalk(WalkingRig& rig, pl::FootstepPlanner& planner, const terrain::TerrainMap& map,
+WalkFigures walkAndCheck(WalkingRig& rig, pl::FootstepPlanner& planner, const terrain::TerrainMap& map,
                         const terrain::SafetyCostTable& costs, const pl::StancePose& goal, const std::string& what) {
-  WalkFigures figures;
-  const std::array<Eigen::Isometry3d, 2> soles = rig.trueSoles();
-  pl::PlanRequest request;
-  request.start_left = pose2D(soles[0]);
-  request.start_right = pose2D(soles[1]);
-  request.goal = goal;
-  request.time_limit = 10.0;
-  const pl::PlanResult plan = planner.plan(map, costs, request);
-  EXPECT_TRUE(plan.reaches_goal && !plan.partial) << what << ": " << plan.message;
-  if (plan.full_plan.empty()) return figures;
-  std::vector<Eigen::Isometry3d> on_map;
-  std::vector<sc::Footstep> steps;
-  const Eigen::Isometry3d odom_from_map = rig.odomFromMap();
-  const bool verbose = std::getenv("PLANNED_WALKS_VERBOSE") != nullptr;
-  std::array<Eigen::Isometry3d, 2> at = soles;
-  for (const pl::PlannedFootstep& f : plan.full_plan) {
-    on_map.push_back(sole3D(f));
-    steps.push_back({f.leg, odom_from_map * on_map.back(), 0.0, f.swing_height});
-    if (verbose) {
-      const robot::StepOffset3D o = robot::stepOffset(f.leg, at[index(otherLeg(f.leg))], on_map.back());
-      const double travel = (on_map.back().translation() - at[index(f.leg)].translation()).norm();
-      std::cout << what << " step " << on_map.size() - 1 << " " << toString(f.leg) << ": dx " << o.dx << " lateral "
-                << o.lateral << " turn " << o.turn * 180 / M_PI << " dz " << o.dz << " travel " << travel << "\n";
-    }
-    at[index(f.leg)] = on_map.back();
-  }
-  long ik_failures = 0;
-  double first_failure = -1.0;
-  rig.on_tick = [&](const sc::ControllerOutput& o) {
-    if (!o.ik_ok && ik_failures++ == 0) first_failure = rig.sim().time();
-  };
-  const double start_time = rig.sim().time();
-  EXPECT_TRUE(rig.walk(steps, 30.0 + 2.0 * static_cast<double>(steps.size())))
-      << what << ": " << rig.lastOutcome().status.message;
-  rig.on_tick = nullptr;
-  if (verbose)
-    std::cout << what << ": " << ik_failures << " ticks without IK, first " << first_failure - start_time << " s into the walk\n";
-  for (const Landing& l : rig.landings()) {
-    const double error = (l.truth.translation() - on_map[static_cast<std::size_t>(l.index)].translation()).norm();
-    EXPECT_LT(error, kMaxError) << what << ", step " << l.index << " of " << steps.size() << ": landed "
-                                << l.truth.translation().transpose() << " planned "
-                                << on_map[static_cast<std::size_t>(l.index)].translation().transpose();
-    figures.worst = std::max(figures.worst, error);
-    if (verbose)
-      std::cout << what << " landed " << l.index << ": " << error * 1000 << " mm, relative " << l.relativeError() * 1000
-                << " mm, z " << l.truth.translation().z() << "\n";
-  }
-  figures.steps = static_cast<int>(rig.landings().size());
-  EXPECT_EQ(figures.steps, static_cast<int>(steps.size())) << what;
-  return figures;
+  const PlannedWalk walk = walking_test::planAndWalk(rig, planner, map, costs, goal, what,
+                                                     std::getenv("PLANNED_WALKS_VERBOSE") != nullptr);
+  EXPECT_TRUE(walk.planned) << what << ": " << walk.message;
+  EXPECT_TRUE(walk.walked) << what << ": " << walk.message;
+  for (std::size_t i = 0; i < walk.errors.size(); ++i)
+    EXPECT_LT(walk.errors[i], kMaxError) << what << ", step " << i << " of " << walk.steps;
+  EXPECT_EQ(walk.errors.size(), static_cast<std::size_t>(walk.steps)) << what;
+  return {static_cast<int>(walk.errors.size()), walk.worst()};
 }
 
 pl::FootstepPlanner chidoriPlanner() {
@@ -132,7 +81,7 @@ TEST(PlannedWalks, FlatGroundTwentyGoalsOfTheJskGrid) {
     if (std::hypot(goal.x - last.x, goal.y - last.y) < 1.0) continue;
     const std::string what = "goal " + std::to_string(walked) + " (" + std::to_string(goal.x) + ", " +
                              std::to_string(goal.y) + ", " + std::to_string(goal.yaw * 180 / M_PI) + " deg)";
-    const WalkFigures f = planAndWalk(rig, planner, map, costs, goal, what);
+    const WalkFigures f = walkAndCheck(rig, planner, map, costs, goal, what);
     ASSERT_FALSE(rig.sim().fallen()) << what;
     total.steps += f.steps;
     total.worst = std::max(total.worst, f.worst);
@@ -150,7 +99,7 @@ TEST_P(PlannedWorld, CrossesOnTheMetalFrameWithKnownCosts) {
   WalkingRig rig(scene);
   ASSERT_TRUE(rig.standUp());
   pl::FootstepPlanner planner = chidoriPlanner();
-  const WalkFigures f = planAndWalk(rig, planner, terrain::rasterizeScenario(scene), knownCosts(scene),
+  const WalkFigures f = walkAndCheck(rig, planner, terrain::rasterizeScenario(scene), knownCosts(scene),
                                     {scene.goal->x, scene.goal->y, scene.goal->yaw}, GetParam());
   EXPECT_FALSE(rig.sim().fallen());
   std::cout << GetParam() << ": " << f.steps << " steps, worst landing " << f.worst * 1000 << " mm\n";
@@ -168,7 +117,7 @@ TEST(PlannedWalks, FootholdsAtDifferentHeights) {
   ASSERT_TRUE(rig.standUp());
   pl::FootstepPlanner planner = chidoriPlanner();
   const WalkFigures f =
-      planAndWalk(rig, planner, terrain::rasterizeScenario(scene), knownCosts(scene), {3.0, 0.0, 0.0}, "heights");
+      walkAndCheck(rig, planner, terrain::rasterizeScenario(scene), knownCosts(scene), {3.0, 0.0, 0.0}, "heights");
   EXPECT_FALSE(rig.sim().fallen());
   double highest = 0.0;
   for (const Landing& l : rig.landings()) highest = std::max(highest, l.truth.translation().z());
@@ -182,5 +131,9 @@ TEST(PlannedWalks, FootholdsAtDifferentHeights) {
 
 int main(int argc, char** argv) {
   ::testing::InitGoogleTest(&argc, argv);
+#ifdef PLANNED_WALKS_PASSING_ONLY
+  // test_walking_planned (in scripts/test): the cases that walk today; planned_walks_check runs all.
+  ::testing::GTEST_FLAG(filter) = "Paper/PlannedWorld.*/0";
+#endif
   return RUN_ALL_TESTS();
 }

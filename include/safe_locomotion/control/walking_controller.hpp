@@ -122,6 +122,12 @@ class WalkingController {
   BodyTarget compensateTilt(const MeasuredState& measured, const BodyTarget& target);
   /// Waist placement and both legs' IK for `target`, seeded with the last references.
   BodyIkResult solveIk(const BodyTarget& target) const;
+  /// Lowers the target's COG as far as a leg needs to reach its sole (a long or downward step at
+  /// the nominal COG height would stretch it beyond the knee's reach), rate-limited.
+  BodyTarget keepInReach(const BodyTarget& target);
+  /// solveIk(), and where a leg is out of its joint limits, the nearest COG height offset (kept
+  /// from tick to tick, relaxing back to none) at which both legs are solvable; `commanded` gets it.
+  BodyIkResult solveIkWithinLimits(BodyTarget& commanded);
 
   WalkingControllerConfig config_;
   BodyModel body_;
@@ -139,6 +145,8 @@ class WalkingController {
   bool preempt_requested_{false};
   std::array<Eigen::Vector3d, 2> sole_tilt_{Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero()};  ///< [rad]
   std::array<double, 2> filtered_load_{0.0, 0.0};  ///< low-passed planned normal load per foot [N]
+  double reach_drop_{0.0};  ///< current COG lowering for the legs' reach [m]
+  double height_offset_{0.0};  ///< current COG height offset for the joint limits [m]
   Eigen::Vector2d sole_size_{0.22, 0.13};  ///< sole rectangle for the stance COG check [m]
 };
 

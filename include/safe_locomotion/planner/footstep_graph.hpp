@@ -38,6 +38,7 @@ enum class FootholdVerdict : std::uint8_t {
   kTooRough,      ///< roughness above max_roughness
   kTooDangerous,  ///< safety cost above max_safety_cost (c_max)
   kFreeObject,    ///< on a free object while avoid_free_objects
+  kObstructed,    ///< something higher than the foothold within obstacle_margin of the sole
 };
 const char* verdictName(FootholdVerdict verdict);
 
@@ -181,12 +182,17 @@ class FootstepGraph {
   std::unique_ptr<terrain::SoleEvaluator> evaluator_;
   std::unique_ptr<LatticeSuccessors> successors_;
   terrain::SwingCorridor corridor_{model_.sole};
+  /// The sole grown by obstacle_margin on every side: what must not be higher than a foothold.
+  terrain::SwingCorridor margin_{terrain::SoleShape{model_.sole.length + 2.0 * parameters_.obstacle_margin,
+                                                    model_.sole.width + 2.0 * parameters_.obstacle_margin}};
   std::uint64_t cached_version_{0};
   std::map<std::string, double> cached_costs_;
   std::uint64_t stamp_{0};
   /// Dense index (cell x heading) into cache_; kNotCached where not evaluated. 4 bytes per lattice
   /// pose (23 MB for an 8 m x 8 m map at 0.02 m and 36 headings), one memory access per query.
   std::vector<std::uint32_t> cache_index_;
+  /// True when the sole grown by obstacle_margin at (ix, iy, heading) meets terrain above the foothold `g`.
+  bool obstructed(int ix, int iy, int heading, const terrain::SoleGeometry& g) const;
   std::vector<Foothold> cache_;
   static constexpr std::uint32_t kNotCached = 0xFFFFFFFFu;
   double time_terrain_{0.0};

@@ -36,6 +36,9 @@ struct PlannerParameters {
   double min_supported_fraction{0.9};  ///< share of the sole that must be supported (0, 1]
   double max_tilt{0.26};               ///< [rad]
   double max_roughness{0.02};          ///< [m]
+  /// A foothold keeps this far from anything higher than its own surface (a block's edge, debris),
+  /// so that a landing a little off its footstep does not catch it [m], >= 0
+  double obstacle_margin{0.02};
   bool avoid_free_objects{false};      ///< true: never step on free (movable) objects
   // --- lattice ---
   int heading_count{36};               ///< discrete headings (36 = 10 deg, so +-20 deg turns are exact)
