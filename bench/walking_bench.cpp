@@ -2,8 +2,13 @@
 // (robot interface, state estimate, walking controller) walks 10 steps forward on
 // config/worlds/flat.yaml through the same rig the walking tests use. Prints walking speed (steps per
 // simulated second, start hold and settle excluded), the worst landed sole error (simulator's truth),
-// the state estimate's error, the host's wall time per 1 kHz tick and the real-time factor. The last
-// line is key=value pairs.
+// the state estimate's error, the host's wall time per 1 kHz tick and the real-time factor. Then the
+// step envelope's longest stride (the largest of 0.30, 0.25, 0.20 m ahead of the other foot that 10
+// steps walk with every landing within 2 cm) and its speed, and the footstep planner's own plans of
+// fig6.yaml and fig9.yaml walked end to end (Table IV's costs known): falls and worst landing. The
+// last line is key=value pairs.
+#include "planned_walk.hpp"
+#include "safe_locomotion/terrain/scenario_rasterizer.hpp"
 #include "walking_rig.hpp"
 
 #include <algorithm>
@@ -14,6 +19,53 @@
 namespace sc = safe_locomotion::control;
 namespace wt = safe_locomotion::walking_test;
 using Clock = std::chrono::steady_clock;
+
+namespace {
+
+struct Stride {
+  bool ok{false};
+  double worst{0.0};  // [m]
+  double speed{0.0};  // [m/s], start hold, first shift and settle excluded
+};
+
+// Ten steps of `dx` ahead of the other foot, the last one brought beside, from standing.
+Stride walkStride(double dx) {
+  wt::WalkingRig rig(safe_locomotion::scenario::loadScenario("config/worlds/flat.yaml"));
+  Stride result;
+  if (!rig.standUp()) return result;
+  std::vector<sc::Footstep> steps;
+  double x = 0.0;
+  for (int i = 0; i < 10; ++i) {
+    const sc::Leg leg = i % 2 == 0 ? sc::Leg::kRight : sc::Leg::kLeft;
+    if (i < 9) x += dx;
+    steps.push_back({leg, rig.odomFromMap() * wt::sole(x, leg == sc::Leg::kLeft ? 0.1 : -0.1)});
+  }
+  const double start = rig.sim().time();
+  result.ok = rig.walk(steps) && rig.landings().size() == steps.size();
+  for (const wt::Landing& l : rig.landings()) result.worst = std::max(result.worst, l.error());
+  const sc::GaitParameters& g = rig.controller().config().gait;
+  const double stepping = rig.sim().time() - start - g.start_hold_time - g.initial_double_support_time - g.settle_time;
+  result.speed = x / stepping;
+  result.ok = result.ok && result.worst < 0.02;
+  return result;
+}
+
+// The planner's plan of a shipped world walked from its start; false on a fall.
+safe_locomotion::walking_test::PlannedWalk walkWorld(const std::string& world) {
+  namespace pl = safe_locomotion::planner;
+  const auto scene = safe_locomotion::scenario::loadScenario("config/worlds/" + world + ".yaml");
+  wt::WalkingRig rig(scene);
+  if (!rig.standUp()) return {};
+  pl::FootstepPlanner planner(pl::loadFootstepModel("config/chidori_footsteps.yaml"), pl::PlannerParameters{});
+  safe_locomotion::terrain::SafetyCostTable costs;
+  for (const auto& [name, material] : scene.materials) costs.set(name, 0.0);
+  costs.set("sponge", 8.59);
+  costs.set("metal_frame", 2.35);
+  return wt::planAndWalk(rig, planner, safe_locomotion::terrain::rasterizeScenario(scene), costs,
+                         {scene.goal->x, scene.goal->y, scene.goal->yaw}, world);
+}
+
+}  // namespace
 
 int main() {
   wt::WalkingRig rig(safe_locomotion::scenario::loadScenario("config/worlds/flat.yaml"));
@@ -53,9 +105,34 @@ int main() {
               worst_deg, worst_estimate_mm);
   std::printf("  controller host %.1f us per tick over %ld ticks (estimate, preview gait, 3 rounds of IK)\n",
               us_per_tick, ticks);
+
+  double max_forward = 0.0, speed = 0.0;
+  for (double dx : {0.30, 0.25, 0.20}) {
+    const Stride stride = walkStride(dx);
+    std::printf("stride %.2f m: %s, worst landing %.2f mm, %.3f m/s\n", dx, stride.ok ? "walked" : "FAILED",
+                1000 * stride.worst, stride.speed);
+    if (stride.ok) {
+      max_forward = dx;
+      speed = stride.speed;
+      break;
+    }
+  }
+  int falls = 0;
+  double planned_worst = 0.0;
+  for (const char* world : {"fig6", "fig9"}) {
+    const auto planned_wall0 = Clock::now();
+    const safe_locomotion::walking_test::PlannedWalk walk = walkWorld(world);
+    const double planned_wall = std::chrono::duration<double>(Clock::now() - planned_wall0).count();
+    falls += walk.fell || !walk.walked ? 1 : 0;
+    planned_worst = std::max(planned_worst, walk.worst());
+    std::printf("%s plan: %d steps, %s, %zu landed, worst landing %.2f mm, %.1f s simulated in %.2f s wall\n", world,
+                walk.steps, walk.walked ? "walked" : walk.message.c_str(), walk.errors.size(), 1000 * walk.worst(),
+                walk.walk_time, planned_wall);
+  }
   std::printf("completed=%d steps=%d step_time_s=%.3f steps_per_sim_s=%.3f sole_error_mm=%.2f yaw_error_deg=%.2f "
-              "estimate_error_mm=%.2f controller_us_per_tick=%.2f rtf=%.2f\n",
+              "estimate_error_mm=%.2f controller_us_per_tick=%.2f rtf=%.2f max_forward_m=%.2f planned_walk_falls=%d "
+              "planned_walk_sole_error_mm=%.2f walk_speed_mps=%.3f\n",
               ok ? 1 : 0, n, g.step_time, n / stepping_time, worst_mm, worst_deg, worst_estimate_mm, us_per_tick,
-              walk_time / wall);
+              walk_time / wall, max_forward, falls, 1000 * planned_worst, speed);
   return ok ? 0 : 1;
 }

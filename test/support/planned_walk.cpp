@@ -59,10 +59,14 @@ PlannedWalk planAndWalk(WalkingRig& rig, pl::FootstepPlanner& planner, const ter
     at[index(f.leg)] = on_map.back();
   }
   walk.distance = (middle(at) - middle(soles)).head<2>().norm();
-  rig.on_tick = [&](const control::ControllerOutput& o) { walk.ik_failure_ticks += o.ik_ok ? 0 : 1; };
+  const std::function<void(const control::ControllerOutput&)> callers = rig.on_tick;  // kept, called too
+  rig.on_tick = [&](const control::ControllerOutput& o) {
+    walk.ik_failure_ticks += o.ik_ok ? 0 : 1;
+    if (callers) callers(o);
+  };
   const double start = rig.sim().time();
   walk.walked = rig.walk(steps, 30.0 + 2.0 * static_cast<double>(steps.size()));
-  rig.on_tick = nullptr;
+  rig.on_tick = callers;
   walk.walk_time = rig.sim().time() - start;
   walk.fell = rig.sim().fallen();
   if (!walk.walked) walk.message = rig.lastOutcome().status.message;

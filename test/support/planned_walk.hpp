@@ -26,7 +26,7 @@ struct PlannedWalk {
   double worst() const;     ///< [m]
 };
 
-/// Plans to `goal` and walks the plan. `verbose` prints every step's offset from its stance foot
+/// Plans to `goal` and walks the plan (the rig's own on_tick is called too). `verbose` prints every step's offset from its stance foot
 /// and every landing's error to stdout (prefixed with `what`).
 PlannedWalk planAndWalk(WalkingRig& rig, planner::FootstepPlanner& planner, const terrain::TerrainMap& map,
                         const terrain::SafetyCostTable& costs, const planner::StancePose& goal,
