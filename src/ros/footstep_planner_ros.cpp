@@ -170,6 +170,7 @@ bool FootstepPlannerRos::loadPlannerParams(planner::PlannerParameters* p) {
   param("min_supported_fraction", p->min_supported_fraction, d.min_supported_fraction);
   param("max_tilt", p->max_tilt, d.max_tilt);
   param("max_roughness", p->max_roughness, d.max_roughness);
+  param("obstacle_margin", p->obstacle_margin, d.obstacle_margin);
   param("avoid_free_objects", p->avoid_free_objects, d.avoid_free_objects);
   param("heading_count", p->heading_count, d.heading_count);
   param("goal_position_tolerance", p->goal_position_tolerance, d.goal_position_tolerance);
