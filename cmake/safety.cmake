@@ -3,10 +3,10 @@ add_library(${PROJECT_NAME}_safety
   src/safety/robust_statistics.cpp
   src/safety/safety_cost.cpp
   src/safety/stiffness_estimator.cpp
-  src/safety/text_check.cpp
   src/safety/trial_validation.cpp
 )
 target_include_directories(${PROJECT_NAME}_safety PUBLIC ${CORE_INCLUDE_DIRS})
+target_link_libraries(${PROJECT_NAME}_safety PUBLIC ${PROJECT_NAME}_common)
 
 if(CATKIN_ENABLE_TESTING)
   catkin_add_gtest(test_safety_cost test/safety/test_safety_cost.cpp)

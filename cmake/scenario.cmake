@@ -4,7 +4,7 @@ add_library(${PROJECT_NAME}_scenario
   src/scenario/yaml_field.cpp
 )
 target_include_directories(${PROJECT_NAME}_scenario PUBLIC ${CORE_INCLUDE_DIRS})
-target_link_libraries(${PROJECT_NAME}_scenario PUBLIC yaml-cpp)
+target_link_libraries(${PROJECT_NAME}_scenario PUBLIC ${PROJECT_NAME}_common yaml-cpp)
 
 if(CATKIN_ENABLE_TESTING)
   catkin_add_gtest(test_scenario_loader test/scenario/test_scenario_loader.cpp

@@ -249,9 +249,14 @@ Scenario parseScenario(const std::string& yaml_text, const std::string& source_n
 }
 
 Scenario loadScenario(const std::string& path) {
+  if (path.empty()) throw ScenarioError("the scenario path is empty");
+  if (path.find('\0') != std::string::npos) throw ScenarioError("the scenario path holds a NUL character");
   std::error_code error;
   if (!std::filesystem::exists(path, error)) throw ScenarioError(path + ": no such file");
   if (!std::filesystem::is_regular_file(path, error)) throw ScenarioError(path + ": not a regular file");
+  const std::uintmax_t size = std::filesystem::file_size(path, error);
+  if (!error && size > kMaxTextFileBytes)
+    throw ScenarioError(path + ": larger than " + std::to_string(kMaxTextFileBytes >> 20) + " MiB");
   const std::optional<std::string> text = readWholeFile(path);
   if (!text) throw ScenarioError(path + ": cannot open or read it");
   return parseScenario(*text, path);

@@ -1,18 +1,11 @@
-// Text the database stores and returns: well-formed UTF-8 without control characters. ROS-free.
-// SQLite's length() and every C string stop at a NUL, and a Python ROS client fails to decode a
-// message holding a byte that is not UTF-8, so such text is refused on input and escaped on output.
+// The text checks the database uses (common/text_check.hpp), under the safety namespace. ROS-free.
 #pragma once
 
-#include <string>
+#include "safe_locomotion/common/text_check.hpp"
 
 namespace safe_locomotion::safety {
 
-/// Empty when `text` is well-formed UTF-8 (shortest forms, no surrogates, at most U+10FFFF) without
-/// control characters (U+0000-U+001F, U+007F); else the reason, naming the byte offset.
-std::string textProblem(const std::string& text);
-
-/// `text` with every byte outside a well-formed UTF-8 sequence, and every control character,
-/// written as "\xNN": safe to put into a status message whatever a request held.
-std::string printableText(const std::string& text);
+using safe_locomotion::printableText;
+using safe_locomotion::textProblem;
 
 }  // namespace safe_locomotion::safety

@@ -1,9 +1,9 @@
-#include "safe_locomotion/safety/text_check.hpp"
+#include "safe_locomotion/common/text_check.hpp"
 
 #include <cstddef>
 #include <cstdint>
 
-namespace safe_locomotion::safety {
+namespace safe_locomotion {
 namespace {
 
 // Length of the UTF-8 sequence starting with `lead` (0: not a valid lead byte).
@@ -70,4 +70,4 @@ std::string printableText(const std::string& text) {
   return printable;
 }
 
-}  // namespace safe_locomotion::safety
+}  // namespace safe_locomotion
