@@ -14,6 +14,7 @@ std::string validate(const HostParameters& p) {
   if (!(p.gravity > 0.0 && std::isfinite(p.gravity))) return "host: gravity must be > 0 [m/s^2]";
   if (const std::string error = robot::validate(p.envelope); !error.empty()) return "host: " + error;
   if (!(p.envelope_tolerance >= 0.0 && p.envelope_tolerance <= 0.05)) return "host: envelope_tolerance must be in [0, 0.05] [m]";
+  if (p.max_footsteps < 1 || p.max_footsteps > 100000) return "host: max_footsteps must be in [1, 100000]";
   return validate(p.estimator);
 }
 
@@ -123,6 +124,7 @@ void ControllerHost::tick() {
     if (walking_goal_ != 0 && walking_goal_ != active_goal_)
       finish(walking_goal_, StatusCode::kRobotNotReady, "the robot was reset");
     active_goal_ = walking_goal_ = 0;
+    stop_reason_.clear();
     rebuild();
     start_time_ = m.time;
     q_ref_.resize(0);
@@ -150,6 +152,7 @@ void ControllerHost::detectFall() {
   if (walking_goal_ != 0 && walking_goal_ != active_goal_) finish(walking_goal_, StatusCode::kFallDetected, "the robot fell");
   if (active_goal_ != 0) finish(active_goal_, StatusCode::kFallDetected, "the robot fell");
   active_goal_ = walking_goal_ = 0;
+  stop_reason_.clear();
 }
 
 std::uint64_t ControllerHost::walk(const std::vector<Footstep>& steps, const std::optional<GaitParameters>& gait,
@@ -158,6 +161,11 @@ std::uint64_t ControllerHost::walk(const std::vector<Footstep>& steps, const std
     if (status) *status = {code, std::move(message)};
     return std::uint64_t{0};
   };
+  // The count first: a huge goal is refused before any per-step work.
+  if (steps.empty()) return refuse(StatusCode::kInvalidArgument, "no footsteps");
+  if (steps.size() > parameters_.max_footsteps)
+    return refuse(StatusCode::kInvalidArgument, std::to_string(steps.size()) + " footsteps; at most " +
+                                                    std::to_string(parameters_.max_footsteps) + " per goal");
   if (gait) {
     if (const std::string error = validate(*gait); !error.empty()) return refuse(StatusCode::kInvalidArgument, "gait: " + error);
   }
@@ -181,7 +189,10 @@ std::uint64_t ControllerHost::walk(const std::vector<Footstep>& steps, const std
     soles[index(steps[i].leg)] = steps[i].sole;
   }
   if (active_goal_ != 0 && active_goal_ != walking_goal_) finish(active_goal_, StatusCode::kPreempted, "replaced by a new goal");
-  if (walking_goal_ != 0) controller_->preempt();  // it ends PREEMPTED in double support, then this one walks
+  if (walking_goal_ != 0) {  // it ends PREEMPTED in double support, then this one walks
+    controller_->preempt();
+    stop_reason_ = "replaced by a new goal";
+  }
   active_goal_ = next_goal_++;
   pending_steps_ = steps;
   pending_gait_ = gait;
@@ -197,6 +208,7 @@ void ControllerHost::cancel() {
     active_goal_ = 0;
   } else {
     controller_->preempt();
+    if (stop_reason_.empty()) stop_reason_ = "cancelled";
   }
 }
 
@@ -234,12 +246,15 @@ void ControllerHost::advanceGoals() {
   if (walking_goal_ != 0 && controller_->mode() != ControllerMode::kWalking) {
     const std::size_t n = controller_->stepResults().size();
     if (controller_->preempted()) {
-      finish(walking_goal_, StatusCode::kPreempted, "stopped in double support after " + std::to_string(n) + " steps");
+      finish(walking_goal_, StatusCode::kPreempted,
+             (stop_reason_.empty() ? std::string() : stop_reason_ + ": ") + "stopped in double support after " +
+                 std::to_string(n) + " steps");
     } else {
       finish(walking_goal_, StatusCode::kOk, "walked " + std::to_string(n) + " steps");
     }
     if (active_goal_ == walking_goal_) active_goal_ = 0;
     walking_goal_ = 0;
+    stop_reason_.clear();
   }
   if (active_goal_ == 0 || walking_goal_ != 0) return;
   if (controller_->atRest()) {

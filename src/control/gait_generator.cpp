@@ -87,11 +87,17 @@ void GaitGenerator::stop(int extra_steps) {
 }
 
 std::size_t GaitGenerator::stepsCompleted() const {
-  const double t = tick_ * dt();
-  std::size_t completed = 0;
-  for (std::size_t i = 0; i < plan_.steps().size(); ++i)
-    if (plan_.landingTime(i) <= t + 1e-9) completed = i + 1;
-  return completed;
+  // Called every tick: O(log n) (the plan's phases are in time order; a step has landed when its
+  // single support has ended). A scan of every step's landing time was O(n^2) per tick.
+  const double t = tick_ * dt() + 1e-9;
+  const auto& phases = plan_.phases();
+  auto it = std::upper_bound(phases.begin(), phases.end(), t,
+                             [](double time, const GaitPlan::Phase& phase) { return time < phase.end; });
+  while (it != phases.begin()) {
+    --it;
+    if (it->type == GaitPlan::PhaseType::kSingleSupport) return static_cast<std::size_t>(it->step_index) + 1;
+  }
+  return 0;
 }
 
 }  // namespace safe_locomotion::control

@@ -6,6 +6,7 @@
 
 #include <gtest/gtest.h>
 
+#include <chrono>
 #include <cmath>
 
 namespace safe_locomotion::control {
@@ -105,7 +106,7 @@ class ControllerHostTest : public ::testing::Test {
 
 TEST_F(ControllerHostTest, StartsAfterTheStartupTimeAndComesToRest) {
   Outcome status;
-  EXPECT_EQ(host_->walk({}, std::nullopt, &status), 0u);
+  EXPECT_EQ(host_->walk(forward(2, 0.1), std::nullopt, &status), 0u);
   EXPECT_EQ(status.code, StatusCode::kRobotNotReady);
   run(0.1);
   EXPECT_EQ(robot_.writes(), 0) << "references written before the controller started";
@@ -150,6 +151,10 @@ TEST_F(ControllerHostTest, ANewGoalReplacesAPendingOneAndPreemptsAWalkingOne) {
   run(20.0);
   ASSERT_NE(outcomeOf(second), nullptr);
   EXPECT_EQ(outcomeOf(second)->status.code, StatusCode::kPreempted);
+  // It says why, and how far it got (it was answered with code 0 and no message before).
+  EXPECT_EQ(outcomeOf(second)->status.message.rfind("replaced by a new goal: stopped in double support after ", 0), 0u)
+      << outcomeOf(second)->status.message;
+  EXPECT_GE(outcomeOf(second)->steps_completed, 1u);
   ASSERT_NE(outcomeOf(third), nullptr);
   EXPECT_EQ(outcomeOf(third)->status.code, StatusCode::kOk) << outcomeOf(third)->status.message;
 }
@@ -210,6 +215,46 @@ TEST_F(ControllerHostTest, RefusalsChangeNothing) {
   EXPECT_EQ(host_->stance(stance).code, StatusCode::kBusy);
   run(10.0);
   EXPECT_EQ(outcomeOf(walking)->status.code, StatusCode::kOk);
+}
+
+TEST_F(ControllerHostTest, GoalSizeIsBoundedAndLongGoalsKeepRealTime) {
+  run(3.0);
+  Outcome status;
+  const std::size_t max = host_->parameters().max_footsteps;
+  EXPECT_EQ(max, 1000u);
+  EXPECT_EQ(host_->walk({}, std::nullopt, &status), 0u);
+  EXPECT_EQ(status.code, StatusCode::kInvalidArgument);
+  EXPECT_EQ(status.message, "no footsteps");
+  // 10^5 footsteps froze the simulator: refused by their count, before any per-step check (the
+  // last one is not even valid), and at once.
+  std::vector<Footstep> huge(100000, forward(1, 0.1)[0]);
+  huge.back().sole.translation().x() = std::nan("");
+  const auto started = std::chrono::steady_clock::now();
+  EXPECT_EQ(host_->walk(huge, std::nullopt, &status), 0u);
+  const double refuse_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+  EXPECT_EQ(status.code, StatusCode::kInvalidArgument);
+  EXPECT_EQ(status.message, "100000 footsteps; at most 1000 per goal");
+  EXPECT_LT(refuse_s, 0.01);
+  huge.resize(max + 1);
+  EXPECT_EQ(host_->walk(huge, std::nullopt, &status), 0u);
+  EXPECT_EQ(status.code, StatusCode::kInvalidArgument);
+  EXPECT_EQ(host_->activeGoal(), 0u);
+  // The longest goal is taken, and every tick stays cheap: the steps-completed count per tick was
+  // O(n^2) (2e6 operations per tick at 1000 steps, slower than real time); now it is O(log n).
+  const std::uint64_t goal = host_->walk(forward(static_cast<int>(max), 0.1), std::nullopt, &status);
+  ASSERT_NE(goal, 0u) << status.message;
+  const auto walking = std::chrono::steady_clock::now();
+  run(4.0);
+  const double wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - walking).count();
+  ASSERT_TRUE(host_->walking());
+  EXPECT_GE(host_->controller().stepResults().size(), 1u);
+  EXPECT_LT(wall_s, 4.0) << "4 s of a 1000-step walk took " << wall_s << " s of wall time";
+  host_->cancel();
+  run(5.0);
+  ASSERT_NE(outcomeOf(goal), nullptr);
+  EXPECT_EQ(outcomeOf(goal)->status.code, StatusCode::kPreempted);
+  EXPECT_EQ(outcomeOf(goal)->status.message.rfind("cancelled: stopped in double support after ", 0), 0u)
+      << outcomeOf(goal)->status.message;
 }
 
 TEST_F(ControllerHostTest, AFallAbortsTheGoal) {

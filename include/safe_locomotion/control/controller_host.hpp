@@ -32,6 +32,9 @@ struct HostParameters {
   /// around the estimated stance); config/chidori_footsteps.yaml, as the planner's.
   robot::StepEnvelope envelope;
   double envelope_tolerance{0.01};  ///< slack for the estimated stance [m] (and that / 0.1 m [rad])
+  /// A goal holds at most this many footsteps [-], in [1, 100000]: 1000 steps are at least 100 m,
+  /// beyond any map; a longer goal is refused at once (INVALID_ARGUMENT) before any per-step work.
+  std::size_t max_footsteps{1000};
 };
 
 /// Empty when valid, else why not.
@@ -77,9 +80,11 @@ class ControllerHost {
 
   /// Queues a walk of `steps` (sole poses in the odometry frame); it starts once the robot is at rest
   /// in double support. A goal still pending ends PREEMPTED at once; a walk in progress is preempted
-  /// and this one starts when it stands. Returns the goal id, or an error (kInvalidArgument for a
-  /// non-finite pose or gait values out of range, kUnreachableStep for a step outside the envelope,
-  /// kRobotNotReady before the controller runs) and nothing changes.
+  /// and this one starts when it stands (the preempted one ends PREEMPTED "replaced by a new goal").
+  /// Returns the goal id, or an error and nothing changes: kInvalidArgument for no footsteps, more
+  /// than max_footsteps, a non-finite pose, an unknown leg or gait values out of range (checked in
+  /// that order, each in O(n)), kUnreachableStep for a step outside the envelope, kRobotNotReady
+  /// before the controller runs or after a fall.
   std::uint64_t walk(const std::vector<Footstep>& steps, const std::optional<GaitParameters>& gait, Outcome* status);
   /// Cancels the current goal: a pending one ends PREEMPTED now, a walking one in double support.
   void cancel();
@@ -94,7 +99,11 @@ class ControllerHost {
   std::uint64_t activeGoal() const { return active_goal_; }
   /// True once the walk of the active goal has started.
   bool walking() const { return walking_goal_ != 0; }
+  /// Id of the goal the controller walks (the active one, or one it replaced that is still stopping); 0 for none.
+  std::uint64_t walkingGoal() const { return walking_goal_; }
   bool fallen() const { return fallen_; }
+  /// The robot's time at the last complete sample [s] (-1 before the first); it goes back on a reset.
+  double robotTime() const { return last_time_; }
   const StateEstimate& estimate() const { return estimator_->estimate(); }
   const WalkingController& controller() const { return *controller_; }
   const HostRobotModel& model() const { return model_; }
@@ -131,6 +140,7 @@ class ControllerHost {
   std::vector<Footstep> pending_steps_;
   std::optional<GaitParameters> pending_gait_;
   double pending_since_{0.0};
+  std::string stop_reason_;  ///< why the walking goal was preempted ("" when it was not)
   std::deque<WalkOutcome> outcomes_;
 };
 
