@@ -4,5 +4,8 @@ geometry_msgs/Point cog                 # COG target; z is kept at the current h
 uint8 swing_leg                         # Footstep.LEFT or Footstep.RIGHT; NONE for double support
 uint8 NONE=255
 geometry_msgs/Pose swing_sole           # swing sole target pose [m]
-float64 max_linear_velocity             # bound on COG and sole speed [m/s]; 0 = driver default
-float64 max_angular_velocity            # bound on sole rotation speed [rad/s]; 0 = driver default
+float64 max_linear_velocity             # bound on COG and sole speed [m/s], in [0, 0.2]; 0 = driver default
+float64 max_angular_velocity            # bound on sole rotation speed [rad/s], in [0, 1]; 0 = driver default
+# A command that is not finite, out of these ranges, in an unknown frame, or farther than the stance
+# mode's max_cog_distance / max_sole_distance from the support is ignored (logged) and the previous
+# target stays.

@@ -61,10 +61,12 @@ std::string StanceMode::start(const BodyTarget& current) {
 std::string StanceMode::command(const StanceTarget& target) {
   if (!started_) return "stance mode not started";
   if (!target.cog.allFinite()) return "COG target is not finite";
-  if (!std::isfinite(target.max_linear_velocity) || target.max_linear_velocity < 0.0)
-    return "max_linear_velocity must be finite and >= 0 (0 = default) [m/s]";
-  if (!std::isfinite(target.max_angular_velocity) || target.max_angular_velocity < 0.0)
-    return "max_angular_velocity must be finite and >= 0 (0 = default) [rad/s]";
+  // Quasi-static: a bound far above the defaults would move the COG faster than the preview-free
+  // stance mode can balance (1e300 m/s jumped to the target in one tick).
+  if (!(target.max_linear_velocity >= 0.0 && target.max_linear_velocity <= kMaxStanceLinearVelocity))
+    return "max_linear_velocity must be in [0, 0.2] (0 = default) [m/s]";
+  if (!(target.max_angular_velocity >= 0.0 && target.max_angular_velocity <= kMaxStanceAngularVelocity))
+    return "max_angular_velocity must be in [0, 1] (0 = default) [rad/s]";
   Eigen::Vector3d support_centre = 0.5 * (current_.sole[0].translation() + current_.sole[1].translation());
   if (target.swing_leg) {
     if (*target.swing_leg != Leg::kLeft && *target.swing_leg != Leg::kRight) return "swing leg must be LEFT or RIGHT";

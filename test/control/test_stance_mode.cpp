@@ -98,6 +98,15 @@ TEST(StanceMode, BadCommandsAreRejectedAndKeepThePreviousTarget) {
   far_cog.cog.x() = 2.0;
   sc::StanceTarget negative_speed = ok;
   negative_speed.max_linear_velocity = -0.1;
+  // Speed bounds far above quasi-static (1e300 m/s jumped to the target in one tick), and NaN.
+  sc::StanceTarget fast = ok;
+  fast.max_linear_velocity = 1e300;
+  sc::StanceTarget just_too_fast = ok;
+  just_too_fast.max_linear_velocity = sc::kMaxStanceLinearVelocity * 1.001;
+  sc::StanceTarget spinning = ok;
+  spinning.max_angular_velocity = 2.0 * sc::kMaxStanceAngularVelocity;
+  sc::StanceTarget nan_speed = ok;
+  nan_speed.max_angular_velocity = std::nan("");
   sc::StanceTarget far_sole = ok;
   far_sole.swing_leg = sc::Leg::kRight;
   far_sole.swing_sole = sole(1.5, -0.1);
@@ -105,7 +114,8 @@ TEST(StanceMode, BadCommandsAreRejectedAndKeepThePreviousTarget) {
   bad_sole.swing_leg = sc::Leg::kRight;
   bad_sole.swing_sole = sole(0.1, -0.1);
   bad_sole.swing_sole.linear() *= 2.0;
-  for (const sc::StanceTarget* t : {&nan_cog, &far_cog, &negative_speed, &far_sole, &bad_sole}) {
+  for (const sc::StanceTarget* t :
+       {&nan_cog, &far_cog, &negative_speed, &fast, &just_too_fast, &spinning, &nan_speed, &far_sole, &bad_sole}) {
     EXPECT_NE(mode.command(*t), "");
     EXPECT_EQ(mode.target().cog, ok.cog);
     EXPECT_FALSE(mode.target().swing_leg.has_value());

@@ -23,13 +23,17 @@ struct StanceParameters {
 /// Empty string when valid, else a sentence saying which parameter is wrong.
 std::string validate(const StanceParameters& parameters);
 
+/// Upper bounds of a stance target's speed bounds [m/s], [rad/s] (its default bounds are the parameters').
+constexpr double kMaxStanceLinearVelocity = 0.2;
+constexpr double kMaxStanceAngularVelocity = 1.0;
+
 /// A stance target, as StanceCommand.msg carries it (all in the controller's fixed frame).
 struct StanceTarget {
   Eigen::Vector3d cog{Eigen::Vector3d::Zero()};                 ///< COG target [m]
   std::optional<Leg> swing_leg;                                 ///< none: double support, soles held
   Eigen::Isometry3d swing_sole{Eigen::Isometry3d::Identity()};  ///< swing sole target (swing only) [m]
-  double max_linear_velocity{0.0};   ///< [m/s]; 0 = StanceParameters default
-  double max_angular_velocity{0.0};  ///< [rad/s]; 0 = StanceParameters default
+  double max_linear_velocity{0.0};   ///< [m/s], in [0, 0.2]; 0 = StanceParameters default
+  double max_angular_velocity{0.0};  ///< [rad/s], in [0, 1]; 0 = StanceParameters default
 };
 
 /// Per tick, moves the COG and the swing sole a rate-limited step toward their targets: each
