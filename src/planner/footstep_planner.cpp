@@ -157,9 +157,14 @@ PlanResult FootstepPlanner::plan(const terrain::TerrainMap& map, const terrain::
   };
 
   if (!finite(request.start_left) || !finite(request.start_right) || !finite(request.goal) ||
-      !std::isfinite(request.time_limit) || request.time_limit < 0.0) {
+      !(request.time_limit >= 0.0 && request.time_limit <= kMaxRequestTimeLimit)) {
     result.status = PlanStatus::kInvalidArgument;
-    result.message = "start feet, goal and time limit must be finite (and the time limit >= 0)";
+    result.message = "start feet and goal must be finite, the time limit in [0, 60] s";
+    return finish(&result);
+  }
+  if (request.max_steps > kMaxRequestSteps) {
+    result.status = PlanStatus::kInvalidArgument;
+    result.message = "max_steps must be in [0, 65535] (0 = the default)";
     return finish(&result);
   }
   if (map.cellCount() == 0 || map.isEmpty()) {

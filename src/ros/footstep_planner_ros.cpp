@@ -1,6 +1,8 @@
 // ROS wrapper of the footstep planner (see footstep_planner_ros.hpp and README.md).
 #include "safe_locomotion/ros/footstep_planner_ros.hpp"
 
+#include "safe_locomotion/common/text_check.hpp"
+
 #include "safe_locomotion/ros/footstep_markers.hpp"
 #include "safe_locomotion/ros/planner_conversions.hpp"
 #include "safe_locomotion/scenario/scenario.hpp"
@@ -277,7 +279,10 @@ bool FootstepPlannerRos::toRequest(const In& in, planner::PlanRequest* request, 
   request->time_limit = in.time_limit;
   request->max_expansions = in.max_expansions;
   request->max_steps = in.max_steps;
-  if (!finite(in.time_limit) || in.time_limit < 0.0) return invalid(Status::INVALID_ARGUMENT, "time_limit must be >= 0 s");
+  if (!(in.time_limit >= 0.0 && in.time_limit <= planner::kMaxRequestTimeLimit))
+    return invalid(Status::INVALID_ARGUMENT, "time_limit must be in [0, 60] s (0 = the node's default)");
+  if (in.max_steps > planner::kMaxRequestSteps)
+    return invalid(Status::INVALID_ARGUMENT, "max_steps must be in [0, 65535] (0 = the node's default)");
 
   // Goal: check the numbers before tf sees them.
   planner::FootPose2D goal;
@@ -358,6 +363,7 @@ void FootstepPlannerRos::handle(const In& in, Out* out, const planner::FootstepP
       rejected.message = message;
       conv::fillResult(rejected, model_.sole, map_frame_, out);
       out->status.code = code;  // UNKNOWN_FRAME is not a core status
+      out->status.message = printableText(message);  // it may quote a frame name as the request gave it
       ROS_WARN_NAMED(kName, "plan_footsteps rejected (%u): %s", code, message.c_str());
       return;
     }

@@ -194,6 +194,9 @@ TEST(FootstepPlanner, BadInputGivesTheRightStatusAndChangesNothing) {
   with("NaN goal", [&](PlanRequest* r) { r->goal.x = nan; }, PlanStatus::kInvalidArgument);
   with("infinite start yaw", [&](PlanRequest* r) { r->start_left.yaw = INFINITY; }, PlanStatus::kInvalidArgument);
   with("negative time limit", [&](PlanRequest* r) { r->time_limit = -1.0; }, PlanStatus::kInvalidArgument);
+  with("time limit over 60 s", [&](PlanRequest* r) { r->time_limit = 60.001; }, PlanStatus::kInvalidArgument);
+  with("time limit 1e300 s", [&](PlanRequest* r) { r->time_limit = 1e300; }, PlanStatus::kInvalidArgument);
+  with("step limit over 65535", [&](PlanRequest* r) { r->max_steps = 65536; }, PlanStatus::kInvalidArgument);
   with("empty map", [](PlanRequest*) {}, PlanStatus::kEmptyMap, &unobserved);
   with("map without cells", [](PlanRequest*) {}, PlanStatus::kEmptyMap, &no_cells);
   with("start off the map", [](PlanRequest* r) { r->start_right.x = -5.0; }, PlanStatus::kStartOffMap);

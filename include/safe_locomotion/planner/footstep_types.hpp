@@ -47,13 +47,18 @@ struct PlannedFootstep {
   double swing_height{0.0};
 };
 
+/// The largest time limit a request may give [s]: a whole call is bounded by it.
+constexpr double kMaxRequestTimeLimit = 60.0;
+/// The largest step limit a request may give [-].
+constexpr std::uint32_t kMaxRequestSteps = 65535;
+
 struct PlanRequest {
   FootPose2D start_left;              ///< current left sole
   FootPose2D start_right;             ///< current right sole
   StancePose goal;                    ///< goal mid-point between the soles and heading
-  double time_limit{0.0};             ///< [s]; 0 = the planner's default
-  std::uint32_t max_expansions{0};    ///< 0 = default
-  std::uint32_t max_steps{0};         ///< 0 = default
+  double time_limit{0.0};             ///< [s], in [0, kMaxRequestTimeLimit]; 0 = the planner's default
+  std::uint32_t max_expansions{0};    ///< any; 0 = default (the time limit bounds the search)
+  std::uint32_t max_steps{0};         ///< in [0, kMaxRequestSteps]; 0 = default
 };
 
 struct PlanStatistics {
