@@ -31,6 +31,28 @@ cv::Vec3b colourOf(const std::string& name, std::size_t index) {
   return {static_cast<std::uint8_t>(h >> 24), static_cast<std::uint8_t>(h >> 16), static_cast<std::uint8_t>(h >> 8)};
 }
 
+// The largest image taken [px]: the cameras give 320 x 256; a bigger frame is refused, not segmented.
+constexpr std::uint32_t kMaxImageSide = 4096;
+
+// "" when the image's layout fits its data, else why not: cv_bridge reads step x height bytes from
+// the data without checking them (a frame claiming more than it holds read past its buffer).
+std::string imageProblem(const sensor_msgs::Image& image, const char* which) {
+  const std::string name(which);
+  if (image.width == 0 || image.height == 0) return name + " image is empty";
+  if (image.width > kMaxImageSide || image.height > kMaxImageSide)
+    return name + " image is larger than " + std::to_string(kMaxImageSide) + " px on a side";
+  std::size_t pixel = 0;
+  try {
+    pixel = static_cast<std::size_t>(enc::bitDepth(image.encoding) / 8 * enc::numChannels(image.encoding));
+  } catch (const std::exception&) {
+    return name + " image has an unknown encoding";
+  }
+  if (pixel == 0 || image.step < image.width * pixel) return name + " image step is shorter than a row";
+  if (image.data.size() < static_cast<std::size_t>(image.step) * image.height)
+    return name + " image data is shorter than step x height";
+  return "";
+}
+
 }  // namespace
 
 MaterialSegmentationRos::MaterialSegmentationRos(ros::NodeHandle private_nh) : private_nh_(private_nh) {
@@ -175,6 +197,9 @@ void MaterialSegmentationRos::onImages(const sensor_msgs::Image::ConstPtr& rgb_m
     last_error_ = why;
     ROS_WARN_THROTTLE_NAMED(5.0, kName, "frame dropped: %s", why.c_str());
   };
+  for (const std::string& problem : {imageProblem(*rgb_msg, "rgb"), imageProblem(*depth_msg, "depth")}) {
+    if (!problem.empty()) return drop(problem);
+  }
   cv_bridge::CvImageConstPtr rgb, depth;
   try {
     rgb = cv_bridge::toCvShare(rgb_msg);
@@ -234,9 +259,11 @@ void MaterialSegmentationRos::onImages(const sensor_msgs::Image::ConstPtr& rgb_m
     overlay_pub_.publish(cv_bridge::CvImage(header, bgr ? enc::BGR8 : enc::RGB8, overlay).toImageMsg());
   }
   if (cloud_pub_.getNumSubscribers() > 0) {
-    if (!info || info->K[0] <= 0.0 || info->width != static_cast<std::uint32_t>(rgb->image.cols) ||
+    const auto positive = [](double v) { return std::isfinite(v) && v > 0.0; };
+    if (!info || !positive(info->K[0]) || !positive(info->K[4]) || !std::isfinite(info->K[2]) ||
+        !std::isfinite(info->K[5]) || info->width != static_cast<std::uint32_t>(rgb->image.cols) ||
         info->height != static_cast<std::uint32_t>(rgb->image.rows)) {
-      drop("no camera_info of the image's size on " + camera_info_topic_ + ": no cloud");
+      drop("no valid camera_info (finite K, fx and fy > 0) of the image's size on " + camera_info_topic_ + ": no cloud");
     } else {
       try {
         const perception::PinholeIntrinsics k{info->K[0], info->K[4], info->K[2], info->K[5]};

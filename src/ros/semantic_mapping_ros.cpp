@@ -4,11 +4,53 @@
 #include <pcl_conversions/pcl_conversions.h>
 #include <tf2_eigen/tf2_eigen.h>
 
+#include <algorithm>
 #include <cmath>
+#include <string>
 
 namespace safe_locomotion {
 namespace {
 constexpr const char* kName = "semantic_mapping";
+// The most points one cloud may hold: a 320 x 256 camera gives 82 k; a bigger cloud is dropped.
+constexpr std::size_t kMaxCloudPoints = 4u << 20;
+
+// Bytes of one PointField datatype; 0 for a number that is none.
+std::size_t fieldBytes(std::uint8_t datatype) {
+  switch (datatype) {
+    case sensor_msgs::PointField::INT8: case sensor_msgs::PointField::UINT8: return 1;
+    case sensor_msgs::PointField::INT16: case sensor_msgs::PointField::UINT16: return 2;
+    case sensor_msgs::PointField::INT32: case sensor_msgs::PointField::UINT32:
+    case sensor_msgs::PointField::FLOAT32: return 4;
+    case sensor_msgs::PointField::FLOAT64: return 8;
+    default: return 0;
+  }
+}
+
+// "" when the cloud's layout fits its data and it has float32 x, y, z, else why not: pcl::fromROSMsg
+// copies row_step x height bytes without checking them against the data.
+std::string cloudProblem(const sensor_msgs::PointCloud2& cloud) {
+  const std::size_t points = static_cast<std::size_t>(cloud.width) * cloud.height;
+  if (points > kMaxCloudPoints) return "more than " + std::to_string(kMaxCloudPoints) + " points";
+  for (const char* name : {"x", "y", "z"}) {
+    bool found = false;
+    for (const sensor_msgs::PointField& f : cloud.fields) {
+      if (f.name != name) continue;
+      found = f.datatype == sensor_msgs::PointField::FLOAT32 && f.count == 1 &&
+              static_cast<std::size_t>(f.offset) + 4 <= cloud.point_step;
+    }
+    if (!found) return std::string("no float32 field '") + name + "' inside the point";
+  }
+  for (const sensor_msgs::PointField& f : cloud.fields) {
+    if (fieldBytes(f.datatype) == 0) return "field '" + f.name + "' has an unknown datatype";
+    if (static_cast<std::size_t>(f.offset) + fieldBytes(f.datatype) * std::max<std::uint32_t>(f.count, 1) >
+        cloud.point_step)
+      return "field '" + f.name + "' lies outside the point";
+  }
+  if (static_cast<std::size_t>(cloud.row_step) < static_cast<std::size_t>(cloud.width) * cloud.point_step ||
+      cloud.data.size() < static_cast<std::size_t>(cloud.row_step) * cloud.height)
+    return "the data is shorter than the width, height and steps claim";
+  return "";
+}
 }  // namespace
 
 SemanticMappingRos::SemanticMappingRos(ros::NodeHandle private_nh) : private_nh_(private_nh) {
@@ -73,6 +115,13 @@ bool SemanticMappingRos::loadParams() {
 }
 
 void SemanticMappingRos::onCloud(const sensor_msgs::PointCloud2::ConstPtr& msg) {
+  if (const std::string problem = cloudProblem(*msg); !problem.empty()) {
+    std::lock_guard<std::mutex> lock(map_mutex_);
+    ++dropped_;
+    last_error_ = problem;
+    ROS_WARN_THROTTLE_NAMED(5.0, kName, "cloud dropped: %s", problem.c_str());
+    return;
+  }
   Eigen::Isometry3d map_from_sensor;
   try {
     map_from_sensor = tf2::transformToEigen(
