@@ -10,5 +10,5 @@ geometry_msgs/Vector3 dimensions   # sole size: x length, y width, z thickness [
 string material                    # material label under the sole ("" when not labelled)
 float64 safety_cost                # c_s (Eq. 6) the planner used for this foothold [-]; the configured unknown cost when unknown
 bool known                         # true when the material's safety cost came from the database; false: never ascertained
-float64 swing_height               # apex of the swing sole above the higher of its start and target [m]; 0 = the walking controller's default
-float64 step_time                  # duration of this step, single plus double support [s]; 0 = the request's or controller's default
+float64 swing_height               # apex of the swing sole above the higher of its start and target [m], in (0, 0.25]; 0 = the walking controller's default
+float64 step_time                  # duration of this step, single plus double support [s], in (0, 10]; 0 = the request's or controller's default

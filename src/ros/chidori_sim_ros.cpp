@@ -1,6 +1,8 @@
 // chidori_sim wiring: parameters, publishers, services and the paced stepping loop.
 #include "safe_locomotion/ros/chidori_sim_ros.hpp"
 
+#include "safe_locomotion/common/text_check.hpp"
+
 #include <geometry_msgs/TransformStamped.h>
 #include <geometry_msgs/WrenchStamped.h>
 #include <rosgraph_msgs/Clock.h>
@@ -14,6 +16,8 @@
 
 #include <cmath>
 #include <cstring>
+#include <filesystem>
+#include <system_error>
 
 namespace safe_locomotion {
 namespace {
@@ -27,10 +31,12 @@ geometry_msgs::TransformStamped transformMsg(const Eigen::Isometry3d& t, const s
   return msg;
 }
 
+// Messages quote paths and loader errors, which may hold any byte a request or a file held: valid,
+// printable UTF-8 only (a Python client cannot decode anything else).
 Status status(std::uint8_t code, const std::string& message) {
   Status s;
   s.code = code;
-  s.message = message;
+  s.message = printableText(message);
   return s;
 }
 
@@ -181,6 +187,7 @@ void ChidoriSimRos::run() {
   pace_sim_start_ = sim_->time();
   while (ros::ok()) {
     ros::spinOnce();
+    if (host_) host_->spinOnce();  // goals and cancels also while paused or waiting for the pace
     if (paused_) {
       ros::WallDuration(0.001).sleep();
       pace_wall_start_ = ros::WallTime::now();
@@ -379,7 +386,13 @@ bool ChidoriSimRos::onReset(ResetSimulation::Request& request, ResetSimulation::
   scenario::Scenario scenario;
   std::string error;
   if (!loadWorld(path, scenario, error)) {
-    response.status = status(Status::NOT_FOUND, "cannot load world: " + error);
+    // NOT_FOUND for a file that is not there; anything else (a NUL in the path, a directory, a
+    // device, a FIFO, a file too large, not a scenario) is the request's fault. The world stays.
+    std::error_code exists_error;
+    const bool missing = path.find('\0') == std::string::npos && !path.empty() &&
+                         !std::filesystem::exists(path, exists_error) && !exists_error;
+    response.status = status(missing ? Status::NOT_FOUND : Status::INVALID_ARGUMENT,
+                             "cannot load world, previous world kept: " + error);
     return true;
   }
   const std::uint32_t seed = request.seed == 0 ? sim_->config().seed : request.seed;

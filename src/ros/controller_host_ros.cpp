@@ -1,5 +1,7 @@
 #include "safe_locomotion/ros/controller_host_ros.hpp"
 
+#include "safe_locomotion/common/text_check.hpp"
+
 #include <geometry_msgs/PointStamped.h>
 #include <geometry_msgs/PolygonStamped.h>
 #include <geometry_msgs/TransformStamped.h>
@@ -36,6 +38,7 @@ ControllerHostRos::ControllerHostRos(ros::NodeHandle nh, ros::NodeHandle private
                                      const robot::RobotDescription& description, robot::RobotInterface& robot,
                                      double control_period)
     : nh_(nh) {
+  nh_.setCallbackQueue(&queue_);
   std::string config_path, envelope_path;
   private_nh.param<std::string>("walking_config", config_path, "");
   private_nh.param<std::string>("footstep_model", envelope_path, "");
@@ -58,11 +61,16 @@ ControllerHostRos::ControllerHostRos(ros::NodeHandle nh, ros::NodeHandle private
   zmp_pub_ = nh_.advertise<geometry_msgs::PointStamped>("zmp", 10);
   polygon_pub_ = nh_.advertise<geometry_msgs::PolygonStamped>("support_polygon", 10);
   stance_sub_ = nh_.subscribe("stance_command", 10, &ControllerHostRos::onStance, this);
-  server_ = std::make_unique<Server>(nh_, "execute_footsteps", false);
-  server_->registerGoalCallback([this] { onGoal(); });
-  server_->registerPreemptCallback([this] { onPreempt(); });
+  server_ = std::make_unique<Server>(
+      nh_, "execute_footsteps", [this](GoalHandle handle) { onGoal(handle); },
+      [this](GoalHandle handle) { onCancel(handle); }, false);
   server_->start();
   configured_ = true;
+}
+
+void ControllerHostRos::Server::clockRestarted() {
+  boost::recursive_mutex::scoped_lock lock(this->lock_);
+  this->last_cancel_ = ros::Time();
 }
 
 bool ControllerHostRos::toOdom(const std::string& frame, Eigen::Isometry3d& odom_from_frame) const {
@@ -78,72 +86,117 @@ bool ControllerHostRos::toOdom(const std::string& frame, Eigen::Isometry3d& odom
   }
 }
 
-void ControllerHostRos::answer(StatusCode code, const std::string& message, std::size_t steps,
+void ControllerHostRos::answer(GoalHandle& handle, StatusCode code, const std::string& message, std::size_t steps,
                                const std::array<Eigen::Isometry3d, 2>& soles) {
-  if (!server_->isActive()) return;
   ExecuteFootstepsResult result;
   result.status.code = static_cast<std::uint8_t>(code);
-  result.status.message = message;
+  result.status.message = printableText(message);
   result.steps_completed = static_cast<std::uint32_t>(steps);
   const ros::Time stamp = ros::Time::now();
   result.left_sole = poseMsg(soles[0], odom_frame_, stamp);
   result.right_sole = poseMsg(soles[1], odom_frame_, stamp);
+  const unsigned state = handle.getGoalStatus().status;
+  if (state == actionlib_msgs::GoalStatus::PENDING || state == actionlib_msgs::GoalStatus::RECALLING)
+    handle.setAccepted(result.status.message);
   if (code == StatusCode::kOk) {
-    server_->setSucceeded(result, message);
+    handle.setSucceeded(result, result.status.message);
   } else if (code == StatusCode::kPreempted) {
-    server_->setPreempted(result, message);
+    handle.setCanceled(result, result.status.message);
   } else {
-    server_->setAborted(result, message);
+    handle.setAborted(result, result.status.message);
   }
-  goal_ = 0;
 }
 
-void ControllerHostRos::onGoal() {
-  const auto goal = server_->acceptNewGoal();
-  goal_ = 0;
-  feedback_sent_ = 0;
-  const std::array<Eigen::Isometry3d, 2> soles = host_->estimate().sole;
-  const std::string& frame = goal->footsteps.header.frame_id;
+std::uint64_t ControllerHostRos::startGoal(const ExecuteFootstepsGoal& goal, Outcome& status) {
+  const auto refuse = [&status](StatusCode code, std::string message) {
+    status = {code, std::move(message)};
+    return std::uint64_t{0};
+  };
+  // The count first, before any per-step work (the host checks it again).
+  const std::size_t n = goal.footsteps.footsteps.size();
+  const std::size_t max_footsteps = host_->parameters().max_footsteps;
+  if (n == 0) return refuse(StatusCode::kInvalidArgument, "no footsteps");
+  if (n > max_footsteps)
+    return refuse(StatusCode::kInvalidArgument,
+                  std::to_string(n) + " footsteps; at most " + std::to_string(max_footsteps) + " per goal");
+  const std::string& frame = goal.footsteps.header.frame_id;
   Eigen::Isometry3d odom_from_frame;
-  if (!toOdom(frame, odom_from_frame)) {
-    answer(StatusCode::kUnknownFrame, "no transform from '" + frame + "' to '" + odom_frame_ + "'", 0, soles);
-    return;
-  }
+  if (!toOdom(frame, odom_from_frame))
+    return refuse(StatusCode::kUnknownFrame, "no transform from '" + frame + "' to '" + odom_frame_ + "'");
   std::vector<control::Footstep> steps;
-  for (std::size_t i = 0; i < goal->footsteps.footsteps.size(); ++i) {
-    const Footstep& f = goal->footsteps.footsteps[i];
-    if (f.leg != Footstep::LEFT && f.leg != Footstep::RIGHT) {
-      answer(StatusCode::kInvalidArgument, "footstep " + std::to_string(i) + ": leg must be LEFT (0) or RIGHT (1)", 0, soles);
-      return;
-    }
-    if (!finitePose(f.pose)) {
-      answer(StatusCode::kInvalidArgument, "footstep " + std::to_string(i) + ": pose is not finite or its quaternion not unit", 0, soles);
-      return;
-    }
+  steps.reserve(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    const Footstep& f = goal.footsteps.footsteps[i];
+    if (f.leg != Footstep::LEFT && f.leg != Footstep::RIGHT)
+      return refuse(StatusCode::kInvalidArgument, "footstep " + std::to_string(i) + ": leg must be LEFT (0) or RIGHT (1)");
+    if (!finitePose(f.pose))
+      return refuse(StatusCode::kInvalidArgument,
+                    "footstep " + std::to_string(i) + ": pose is not finite or its quaternion not unit");
     Eigen::Isometry3d pose;
     tf2::fromMsg(f.pose, pose);
     steps.push_back({f.leg == Footstep::LEFT ? Leg::kLeft : Leg::kRight, odom_from_frame * pose, f.step_time, f.swing_height});
   }
+  // 0 is the controller's default; anything else is the value, which the host checks (NaN, a negative
+  // value or one out of range is INVALID_ARGUMENT, not silently the default).
   control::GaitParameters gait = host_->controller().config().gait;
-  if (goal->step_time > 0.0) gait.step_time = goal->step_time;
-  if (goal->double_support_ratio > 0.0) gait.double_support_ratio = goal->double_support_ratio;
-  if (goal->swing_height > 0.0) gait.swing_height = goal->swing_height;
-  Outcome status;
-  goal_ = host_->walk(steps, gait, &status);
-  if (goal_ == 0) answer(status.code, status.message, 0, soles);
+  if (goal.step_time != 0.0) gait.step_time = goal.step_time;
+  if (goal.double_support_ratio != 0.0) gait.double_support_ratio = goal.double_support_ratio;
+  if (goal.swing_height != 0.0) gait.swing_height = goal.swing_height;
+  return host_->walk(steps, gait, &status);
 }
 
-void ControllerHostRos::onPreempt() {
-  if (goal_ != 0) host_->cancel();  // the result comes from the host's outcome
+void ControllerHostRos::onGoal(GoalHandle handle) {
+  const std::array<Eigen::Isometry3d, 2> soles = host_->estimate().sole;
+  Outcome status;
+  const std::uint64_t id = startGoal(*handle.getGoal(), status);
+  if (id == 0) {
+    answer(handle, status.code, status.message, 0, soles);  // refused: the walk in progress, if any, goes on
+    return;
+  }
+  handle.setAccepted("queued");
+  goals_[id] = handle;
+  answerOutcomes();  // a pending goal it replaced ends now
+}
+
+void ControllerHostRos::onCancel(GoalHandle handle) {
+  for (const auto& [id, goal] : goals_) {
+    if (goal != handle) continue;
+    // The active goal stops (at once when pending, in double support when walking); a goal that a
+    // newer one replaced is stopping already.
+    if (id == host_->activeGoal()) host_->cancel();
+    break;
+  }
+  answerOutcomes();
+}
+
+void ControllerHostRos::answerOutcomes() {
+  while (std::optional<control::WalkOutcome> o = host_->takeOutcome()) {
+    const auto it = goals_.find(o->goal);
+    if (it == goals_.end()) continue;  // not an action goal
+    answer(it->second, o->status.code, o->status.message, o->steps_completed, o->soles);
+    goals_.erase(it);
+  }
+}
+
+void ControllerHostRos::spinOnce() {
+  queue_.callAvailable();
+  answerOutcomes();
 }
 
 void ControllerHostRos::afterTick() {
   ++ticks_;
-  while (std::optional<control::WalkOutcome> o = host_->takeOutcome()) {
-    // Outcomes of goals replaced in the action server have been answered by it already.
-    if (o->goal == goal_) answer(o->status.code, o->status.message, o->steps_completed, o->soles);
+  const double time = host_->robotTime();
+  if (time < last_time_) server_->clockRestarted();  // a reset: the host ended its goals already
+  last_time_ = time;
+  spinOnce();
+  // Feedback per landed step, to the goal the controller walks (a replaced one until it stands).
+  const std::uint64_t walking = host_->walkingGoal();
+  if (walking != feedback_goal_) {
+    feedback_goal_ = walking;
+    feedback_sent_ = 0;
   }
-  if (goal_ != 0 && host_->walking() && host_->activeGoal() == goal_) {
+  const auto it = goals_.find(walking);
+  if (it != goals_.end()) {
     const std::vector<control::StepResult>& results = host_->controller().stepResults();
     while (feedback_sent_ < results.size()) {
       ExecuteFootstepsFeedback feedback;
@@ -152,7 +205,7 @@ void ControllerHostRos::afterTick() {
       feedback.step_count = static_cast<std::uint32_t>(host_->controller().stepCount());
       feedback.position_error = r.position_error;
       feedback.yaw_error = r.yaw_error;
-      server_->publishFeedback(feedback);
+      it->second.publishFeedback(feedback);
     }
   }
   if (ticks_ % tf_every_ == 0) publishTransforms();

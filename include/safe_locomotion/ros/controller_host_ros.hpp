@@ -3,12 +3,23 @@
 // polygon for rviz. Depends only on the robot interface and tf, so the same wrapper runs beside a
 // real CHIDORI's driver; chidori_sim hosts it in its own process (the 1 kHz tick stays in-process).
 // Every call comes from the driver's thread: tick() inside the robot's control period, afterTick()
-// once the period's outputs are out.
+// once the period's outputs are out, spinOnce() whenever the driver has nothing else to do. The
+// action and the stance topic have their own callback queue, served by afterTick() and spinOnce(), so
+// a goal or a cancel is taken within one control period even while the driver itself is busy (a
+// StepSimulation call) or paused.
+//
+// execute_footsteps is a plain actionlib::ActionServer: every goal keeps its own handle until the host
+// reports its outcome, so a goal replaced by a newer one ends with its real result (PREEMPTED, the
+// steps it walked) once it stands, and the newer one is walked and reported; a refused goal changes
+// nothing (the walk in progress goes on). No goal is refused for its time stamp (SimpleActionServer
+// recalls a goal older than the last one, which after a simulator reset, when the clock restarts, was
+// every goal until the clock passed the old stamp).
 #pragma once
 
 #include "safe_locomotion/control/controller_host.hpp"
 
-#include <actionlib/server/simple_action_server.h>
+#include <actionlib/server/action_server.h>
+#include <ros/callback_queue.h>
 #include <ros/ros.h>
 #include <safe_locomotion/ExecuteFootstepsAction.h>
 #include <safe_locomotion/StanceCommand.h>
@@ -16,6 +27,7 @@
 #include <tf2_ros/transform_broadcaster.h>
 #include <tf2_ros/transform_listener.h>
 
+#include <map>
 #include <memory>
 #include <string>
 
@@ -34,31 +46,50 @@ class ControllerHostRos {
   control::ControllerHost& host() { return *host_; }
   /// One control period of the host (call from the robot's cadence).
   void tick() { host_->tick(); }
-  /// Goal outcomes, feedback, tf and balance topics of the last tick.
+  /// Goal outcomes, feedback, tf and balance topics of the last tick; the action's callbacks.
   void afterTick();
+  /// The action's and stance topic's callbacks and the goal outcomes (call it while the robot is not
+  /// ticking, e.g. while the simulation is paused).
+  void spinOnce();
 
   const std::string& odomFrame() const { return odom_frame_; }
   const std::string& baseFrame() const { return base_frame_; }
 
  private:
-  using Server = actionlib::SimpleActionServer<ExecuteFootstepsAction>;
+  /// actionlib's server, which can forget the stamp of the last cancel when the clock restarts.
+  class Server : public actionlib::ActionServer<ExecuteFootstepsAction> {
+   public:
+    using actionlib::ActionServer<ExecuteFootstepsAction>::ActionServer;
+    /// A cancel "of everything before time t" must not recall the goals of a restarted clock.
+    void clockRestarted();
+  };
+  using GoalHandle = Server::GoalHandle;
 
-  void onGoal();
-  void onPreempt();
+  void onGoal(GoalHandle handle);
+  void onCancel(GoalHandle handle);
+  /// Validates and converts a goal, then hands it to the host; `status` says why not (id 0).
+  std::uint64_t startGoal(const ExecuteFootstepsGoal& goal, Outcome& status);
+  /// Answers every outcome the host has reported to its goal's handle.
+  void answerOutcomes();
   void onStance(const StanceCommand::ConstPtr& message);
   /// `frame` to odom through tf ("" and odom: identity); false when tf cannot say.
   bool toOdom(const std::string& frame, Eigen::Isometry3d& odom_from_frame) const;
-  void answer(StatusCode code, const std::string& message, std::size_t steps, const std::array<Eigen::Isometry3d, 2>& soles);
+  /// The result of one goal (its status message made printable UTF-8).
+  void answer(GoalHandle& handle, StatusCode code, const std::string& message, std::size_t steps,
+              const std::array<Eigen::Isometry3d, 2>& soles);
   void publishTransforms();
   void publishBalance();
 
   ros::NodeHandle nh_;
+  ros::CallbackQueue queue_;  ///< the action's and stance_command's callbacks
   bool configured_{false};
   std::string map_frame_{"map"}, odom_frame_{"odom"}, base_frame_{"base_link"};
   std::unique_ptr<control::ControllerHost> host_;
   std::unique_ptr<Server> server_;
-  std::uint64_t goal_{0};           ///< the host's id of the action's current goal
+  std::map<std::uint64_t, GoalHandle> goals_;  ///< host goal id -> its handle, until its outcome
+  std::uint64_t feedback_goal_{0};  ///< the goal the feedback so far was for
   std::size_t feedback_sent_{0};
+  double last_time_{-1.0};  ///< the robot's time at the last tick [s]
   std::uint64_t ticks_{0};
   std::uint64_t tf_every_{10}, balance_every_{20};  ///< in control periods (100 Hz, 50 Hz)
   tf2_ros::Buffer tf_buffer_;
