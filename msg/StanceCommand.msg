@@ -1,6 +1,7 @@
 # Streamed quasi-static stance target for the driver's stance mode (foothold ascertainment).
 std_msgs/Header header                  # frame of the targets (a fixed frame, e.g. odom)
-geometry_msgs/Point cog                 # COG target; z is kept at the current height when 0 [m]
+geometry_msgs/Point cog                 # COG target [m]: within max_cog_distance (horizontally) of the support and
+                                        # 0.1 m (vertically) of the current COG; z is kept at the current height when 0
 uint8 swing_leg                         # Footstep.LEFT or Footstep.RIGHT; NONE for double support
 uint8 NONE=255
 geometry_msgs/Pose swing_sole           # swing sole target pose [m]

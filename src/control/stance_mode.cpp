@@ -92,6 +92,15 @@ std::string StanceMode::command(const StanceTarget& target) {
             << parameters_.max_cog_distance << " m";
     return message.str();
   }
+  // The horizontal distance bounds the target; its height too (a COG 1e300 m up was taken, and the
+  // stance mode never converged: the robot stood in stance mode with its IK failing).
+  const double rise = target.cog.z() - current_.cog.z();
+  if (std::abs(rise) > kMaxStanceCogHeightChange) {
+    std::ostringstream message;
+    message << "COG target is " << rise << " m above the current COG; at most " << kMaxStanceCogHeightChange
+            << " m up or down";
+    return message.str();
+  }
   target_ = target;
   return "";
 }

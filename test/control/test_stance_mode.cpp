@@ -107,6 +107,10 @@ TEST(StanceMode, BadCommandsAreRejectedAndKeepThePreviousTarget) {
   spinning.max_angular_velocity = 2.0 * sc::kMaxStanceAngularVelocity;
   sc::StanceTarget nan_speed = ok;
   nan_speed.max_angular_velocity = std::nan("");
+  sc::StanceTarget high_cog = ok;  // was taken: the stance mode never converged
+  high_cog.cog.z() = 1e300;
+  sc::StanceTarget low_cog = ok;
+  low_cog.cog.z() = mode.current().cog.z() - sc::kMaxStanceCogHeightChange - 0.001;
   sc::StanceTarget far_sole = ok;
   far_sole.swing_leg = sc::Leg::kRight;
   far_sole.swing_sole = sole(1.5, -0.1);
@@ -115,7 +119,8 @@ TEST(StanceMode, BadCommandsAreRejectedAndKeepThePreviousTarget) {
   bad_sole.swing_sole = sole(0.1, -0.1);
   bad_sole.swing_sole.linear() *= 2.0;
   for (const sc::StanceTarget* t :
-       {&nan_cog, &far_cog, &negative_speed, &fast, &just_too_fast, &spinning, &nan_speed, &far_sole, &bad_sole}) {
+       {&nan_cog, &far_cog, &negative_speed, &fast, &just_too_fast, &spinning, &nan_speed, &high_cog, &low_cog,
+        &far_sole, &bad_sole}) {
     EXPECT_NE(mode.command(*t), "");
     EXPECT_EQ(mode.target().cog, ok.cog);
     EXPECT_FALSE(mode.target().swing_leg.has_value());

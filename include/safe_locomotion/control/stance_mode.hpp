@@ -26,6 +26,8 @@ std::string validate(const StanceParameters& parameters);
 /// Upper bounds of a stance target's speed bounds [m/s], [rad/s] (its default bounds are the parameters').
 constexpr double kMaxStanceLinearVelocity = 0.2;
 constexpr double kMaxStanceAngularVelocity = 1.0;
+/// How far a stance target may move the COG up or down from where it is [m].
+constexpr double kMaxStanceCogHeightChange = 0.1;
 
 /// A stance target, as StanceCommand.msg carries it (all in the controller's fixed frame).
 struct StanceTarget {
