@@ -16,6 +16,8 @@ if(CATKIN_ENABLE_TESTING)
   add_rostest_gtest(test_execute_footsteps test/ros/execute_footsteps.test test/ros/test_execute_footsteps.cpp)
   target_link_libraries(test_execute_footsteps ${catkin_LIBRARIES})
   add_dependencies(test_execute_footsteps chidori_sim ${${PROJECT_NAME}_EXPORTED_TARGETS})
+  # Hostile requests to every interface of chidori_sim (Python; scripts/soak --fuzz runs it longer).
+  add_rostest(test/ros/hostile_chidori_sim.test DEPENDENCIES chidori_sim)
 endif()
 
 install(TARGETS chidori_sim ${PROJECT_NAME}_sim_ros
