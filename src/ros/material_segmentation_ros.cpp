@@ -34,8 +34,8 @@ cv::Vec3b colourOf(const std::string& name, std::size_t index) {
 // The largest image taken [px]: the cameras give 320 x 256; a bigger frame is refused, not segmented.
 constexpr std::uint32_t kMaxImageSide = 4096;
 
-// "" when the image's layout fits its data, else why not: cv_bridge reads step x height bytes from
-// the data without checking them (a frame claiming more than it holds read past its buffer).
+// "" when the image's layout fits its data and its size is bounded, else why not (cv_bridge checks the
+// layout too, with an exception; this names the problem and bounds the size before any conversion).
 std::string imageProblem(const sensor_msgs::Image& image, const char* which) {
   const std::string name(which);
   if (image.width == 0 || image.height == 0) return name + " image is empty";

@@ -27,7 +27,8 @@ std::size_t fieldBytes(std::uint8_t datatype) {
 }
 
 // "" when the cloud's layout fits its data and it has float32 x, y, z, else why not: pcl::fromROSMsg
-// copies row_step x height bytes without checking them against the data.
+// trusts width, height and the steps (it reads past data that is shorter, and copies the whole data
+// into a cloud of width x height points when the layout is PointXYZL's: a longer one overflowed it).
 std::string cloudProblem(const sensor_msgs::PointCloud2& cloud) {
   const std::size_t points = static_cast<std::size_t>(cloud.width) * cloud.height;
   if (points > kMaxCloudPoints) return "more than " + std::to_string(kMaxCloudPoints) + " points";
@@ -46,9 +47,10 @@ std::string cloudProblem(const sensor_msgs::PointCloud2& cloud) {
         cloud.point_step)
       return "field '" + f.name + "' lies outside the point";
   }
-  if (static_cast<std::size_t>(cloud.row_step) < static_cast<std::size_t>(cloud.width) * cloud.point_step ||
-      cloud.data.size() < static_cast<std::size_t>(cloud.row_step) * cloud.height)
-    return "the data is shorter than the width, height and steps claim";
+  if (static_cast<std::size_t>(cloud.row_step) < static_cast<std::size_t>(cloud.width) * cloud.point_step)
+    return "row_step is shorter than width x point_step";
+  if (cloud.data.size() != static_cast<std::size_t>(cloud.row_step) * cloud.height)
+    return "the data is not row_step x height bytes";
   return "";
 }
 }  // namespace
