@@ -464,6 +464,34 @@ class TestHostileChidoriSim(unittest.TestCase):
         result = self.walk('a goal after the reset (was RECALLED)', self.goal(self.in_place(soles)), 2)
         self.assertLess(self.sim_time(), before_reset)
 
+    def test_4a_cancel_during_a_step_call(self):
+        """A ~step call blocks the node's main queue; the action has its own, served every physics step."""
+        soles = self.soles()
+        self.current = 'cancel during a step call'
+        handle = self.client.send_goal(self.goal(self.in_place(soles) * 5))
+        self.wait_sim(2.0)
+        self.call('pause', self.step, dict(command=StepSimulationRequest.PAUSE, steps=0), OK)
+        stepping = threading.Thread(target=lambda: self.step(command=StepSimulationRequest.STEP, steps=30000))
+        stepping.start()
+        time.sleep(0.3)
+        self.assertTrue(stepping.is_alive(), 'the step call ended too soon for the test to mean anything')
+        started = time.monotonic()
+        handle.cancel()
+        while handle.get_goal_status() != GoalStatus.PREEMPTING and time.monotonic() < started + 5.0:
+            time.sleep(0.001)
+        taken = time.monotonic() - started
+        during = stepping.is_alive()
+        stepping.join()
+        self.call('resume', self.step, dict(command=StepSimulationRequest.RESUME, steps=0), OK)
+        self.assertEqual(handle.get_goal_status() in (GoalStatus.PREEMPTING, GoalStatus.PREEMPTED), True)
+        self.assertTrue(during, 'the cancel was only taken after the step call')
+        self.assertLess(taken, CANCEL_LIMIT, 'the cancel was taken after %.3f s' % taken)
+        rospy.loginfo('cancel during a step call: taken after %.4f s', taken)
+        deadline = time.monotonic() + 60.0
+        while handle.get_comm_state() != actionlib.CommState.DONE and time.monotonic() < deadline:
+            time.sleep(0.005)
+        self.assertEqual(self.result_of(handle).status.code, PREEMPTED)
+
     def test_5_topics(self):
         """stance_command and joint_references carry no status: hostile ones change nothing."""
         soles = self.soles()
