@@ -35,3 +35,10 @@ install(TARGETS ${PROJECT_NAME}_mapping_ros semantic_mapping
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION}
 )
+
+if(CATKIN_ENABLE_TESTING)
+  # Hostile requests to footstep_planner and hostile inputs to material_segmentation and
+  # semantic_mapping (Python; scripts/soak --fuzz runs it longer).
+  add_rostest(test/ros/hostile_perception_planning.test
+              DEPENDENCIES footstep_planner material_segmentation semantic_mapping)
+endif()
