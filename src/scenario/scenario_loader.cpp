@@ -91,9 +91,25 @@ std::map<std::string, Material> readMaterials(const YamlField& field) {
   return materials;
 }
 
+// Bounds that keep a world simulable (a reset request names any file): lengths, coordinates and the
+// number of objects. The shipped worlds are far inside them.
+constexpr double kMaxObjectLength = 100.0;  // [m]
+constexpr double kMaxCoordinate = 1000.0;   // [m]
+constexpr std::size_t kMaxObjects = 4096;
+
+void expectAtMost(const YamlField& field, double value, double bound) {
+  if (std::abs(value) > bound) {
+    std::ostringstream why;
+    why << "must be at most " << bound << " in magnitude [m], got " << value;
+    field.fail(why.str());
+  }
+}
+
 Eigen::Isometry3d readPose(const YamlField& field) {
   field.expectMap({"position", "rpy"});
   const std::vector<double> p = field.required("position").numbers(3);
+  const std::vector<YamlField> coordinates = field.required("position").elements();
+  for (std::size_t i = 0; i < 3; ++i) expectAtMost(coordinates[i], p[i], kMaxCoordinate);
   std::vector<double> rpy{0.0, 0.0, 0.0};
   if (auto f = field.optional("rpy")) rpy = f->numbers(3);
   // Fixed-axis roll (x), pitch (y), yaw (z), as in URDF: R = Rz(yaw) Ry(pitch) Rx(roll).
@@ -119,7 +135,7 @@ Eigen::Vector3d readSize(const YamlField& field, Shape shape) {
   const std::size_t count = shape == Shape::kBox ? 3 : shape == Shape::kCylinder ? 2 : 1;
   const std::vector<double> values = field.numbers(count);
   const std::vector<YamlField> elements = field.elements();
-  for (std::size_t i = 0; i < count; ++i) elements[i].positive("[m]");
+  for (std::size_t i = 0; i < count; ++i) expectAtMost(elements[i], elements[i].positive("[m]"), kMaxObjectLength);
   if (shape == Shape::kBox) return {values[0], values[1], values[2]};
   if (shape == Shape::kCylinder) return {values[0], values[0], values[1]};
   return {values[0], values[0], values[0]};
@@ -147,6 +163,7 @@ std::vector<Object> readObjects(const YamlField& field, const std::map<std::stri
   std::vector<Object> objects;
   std::map<std::string, std::size_t> index_of_name;
   const std::vector<YamlField> elements = field.elements();
+  if (elements.size() > kMaxObjects) field.fail("at most " + std::to_string(kMaxObjects) + " objects");
   for (std::size_t i = 0; i < elements.size(); ++i) {
     Object object = readObject(elements[i], materials);
     const auto [it, inserted] = index_of_name.emplace(object.name, i);
@@ -163,14 +180,17 @@ Floor readFloor(const YamlField& field) {
   field.expectMap({"material", "height", "size", "center"});
   Floor floor;
   if (auto f = field.optional("material")) floor.material = f->text();
-  if (auto f = field.optional("height")) floor.height = f->number();
+  if (auto f = field.optional("height")) expectAtMost(*f, floor.height = f->number(), kMaxCoordinate);
   if (auto f = field.optional("size")) {
     const std::vector<YamlField> elements = f->elements();
     f->numbers(2);
     floor.size = {elements[0].positive("[m]"), elements[1].positive("[m]")};
+    for (std::size_t i = 0; i < 2; ++i) expectAtMost(elements[i], floor.size[static_cast<Eigen::Index>(i)], 2.0 * kMaxCoordinate);
   }
   if (auto f = field.optional("center")) {
     const std::vector<double> c = f->numbers(2);
+    const std::vector<YamlField> elements = f->elements();
+    for (std::size_t i = 0; i < 2; ++i) expectAtMost(elements[i], c[i], kMaxCoordinate);
     floor.center = {c[0], c[1]};
   }
   return floor;
