@@ -71,6 +71,11 @@ ControllerHostRos::ControllerHostRos(ros::NodeHandle nh, ros::NodeHandle private
 void ControllerHostRos::Server::clockRestarted() {
   boost::recursive_mutex::scoped_lock lock(this->lock_);
   this->last_cancel_ = ros::Time();
+  // Finished goals leave the status list a while after their last handle went; stamped on the old
+  // clock they would stay until the new one passed it.
+  const ros::Time now = ros::Time::now();
+  for (auto& tracker : this->status_list_)
+    if (tracker.handle_tracker_.expired() && tracker.handle_destruction_time_ > now) tracker.handle_destruction_time_ = now;
 }
 
 bool ControllerHostRos::toOdom(const std::string& frame, Eigen::Isometry3d& odom_from_frame) const {

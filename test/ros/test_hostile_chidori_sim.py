@@ -463,6 +463,8 @@ class TestHostileChidoriSim(unittest.TestCase):
         self.assertLess(self.sim_time(), before_reset)
         result = self.walk('a goal after the reset (was RECALLED)', self.goal(self.in_place(soles)), 2)
         self.assertLess(self.sim_time(), before_reset)
+        rospy.loginfo('reset and step: slowest calls %s (limit %.1f s)',
+                      {k: v for k, v in self.slowest.items() if k.startswith(NODE)}, CALL_LIMIT)
 
     def test_4a_cancel_during_a_step_call(self):
         """A ~step call blocks the node's main queue; the action has its own, served every physics step."""

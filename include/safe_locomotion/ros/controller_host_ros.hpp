@@ -60,7 +60,8 @@ class ControllerHostRos {
   class Server : public actionlib::ActionServer<ExecuteFootstepsAction> {
    public:
     using actionlib::ActionServer<ExecuteFootstepsAction>::ActionServer;
-    /// A cancel "of everything before time t" must not recall the goals of a restarted clock.
+    /// A cancel "of everything before time t" must not recall the goals of a restarted clock, and the
+    /// finished goals of the old clock leave the status list as if they had finished now.
     void clockRestarted();
   };
   using GoalHandle = Server::GoalHandle;
