@@ -26,6 +26,8 @@ uint8 NOT_CONVERGED=41            # F_z or P_z did not settle within the check w
 uint8 NONPOSITIVE_DISPLACEMENT=42 # the stepping amount dP_z was <= 0: no stiffness can be computed
 uint8 STEPPING_LIMIT=43           # stepping on stopped: actual stepping amount departed from the reference
 uint8 BALANCE_LIMIT=44            # the ZMP would leave the support sole (Eq. 3-4 limit)
+uint8 FOOTHOLD_COLLAPSED=45       # the foothold gave way (or slid) under the pressing sole
+uint8 SENSOR_TIMEOUT=46           # the F/T stream of the pressing foot stopped
 # --- walking / simulation ---
 uint8 FALL_DETECTED=60            # the robot fell (waist height or tilt out of bounds)
 uint8 UNREACHABLE_STEP=61         # a footstep is outside the leg's kinematic range

@@ -26,6 +26,8 @@ const char* statusName(StatusCode code) {
     case StatusCode::kNonpositiveDisplacement: return "NONPOSITIVE_DISPLACEMENT";
     case StatusCode::kSteppingLimit: return "STEPPING_LIMIT";
     case StatusCode::kBalanceLimit: return "BALANCE_LIMIT";
+    case StatusCode::kFootholdCollapsed: return "FOOTHOLD_COLLAPSED";
+    case StatusCode::kSensorTimeout: return "SENSOR_TIMEOUT";
     case StatusCode::kFallDetected: return "FALL_DETECTED";
     case StatusCode::kUnreachableStep: return "UNREACHABLE_STEP";
     case StatusCode::kRobotNotReady: return "ROBOT_NOT_READY";

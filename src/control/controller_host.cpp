@@ -62,6 +62,8 @@ ControllerHost::ControllerHost(const robot::RobotDescription& description, Walki
   config_.compliance.robot_weight = model_.mass_kg * parameters_.gravity;
   config_.compliance.leg_compliance = 1.0 / model_.leg_stiffness;
   config_.balance.contact_force_threshold = parameters_.estimator.contact_on;
+  balancer_parameters_.mass = model_.mass_kg;
+  balancer_parameters_.gravity = parameters_.gravity;
   rebuild();
 }
 
@@ -71,6 +73,11 @@ void ControllerHost::rebuild() {
   estimator_ = std::make_unique<StateEstimator>(model_.estimator, parameters_.estimator);
   last_sample_ = -1.0;
   fallen_ = false;
+  balancer_ = std::make_unique<ForceBalancer>(balancer_parameters_);
+  press_ = PressState{};
+  stance_target_.reset();
+  held_ = retracting_ = false;
+  last_wrench_time_.clear();
 }
 
 void ControllerHost::legReadings(const robot::RobotMeasurement& m, std::array<LegJoints, 2>& q,
@@ -132,6 +139,7 @@ void ControllerHost::tick() {
   if (controller_->mode() == ControllerMode::kUninitialized && !startController(m)) return;
   measured_ = measure(m);
   detectFall();
+  tickBalancer(m);
   const ControllerOutput& out = controller_->update(measured_);
   for (std::size_t leg = 0; leg < 2; ++leg)
     for (std::size_t j = 0; j < static_cast<std::size_t>(kLegJoints); ++j) q_ref_[model_.dof[leg][j]] = out.joints[leg][j];
@@ -203,12 +211,130 @@ void ControllerHost::cancel() {
 Outcome ControllerHost::stance(const StanceTarget& target) {
   if (active_goal_ != 0 || walking_goal_ != 0) return {StatusCode::kBusy, "a walking goal is active"};
   if (controller_->mode() == ControllerMode::kUninitialized) return {StatusCode::kRobotNotReady, "the controller is not running yet"};
-  const std::string error = controller_->stance(target);
+  StanceTarget t = target;
+  // While pressing, a held (stopped) or retracting sole never goes lower than where it was stopped.
+  if (balancer_->current().phase != BalancerPhase::kIdle && t.swing_leg && *t.swing_leg == press_.leg &&
+      t.swing_sole.translation().allFinite()) {
+    if (retracting_) t.swing_sole.translation().z() = std::max(t.swing_sole.translation().z(), press_start_sole_.translation().z());
+    else if (held_) t.swing_sole.translation().z() = std::max(t.swing_sole.translation().z(), hold_height_);
+  }
+  const std::string error = controller_->stance(t);
   if (!error.empty()) return {StatusCode::kInvalidArgument, error};
+  stance_target_ = t;
   return Outcome::ok();
 }
 
+Outcome ControllerHost::setBalancerParameters(BalancerParameters parameters) {
+  if (balancer_->current().phase != BalancerPhase::kIdle) return {StatusCode::kBusy, "a press is in force"};
+  parameters.mass = model_.mass_kg;
+  parameters.gravity = parameters_.gravity;
+  if (const std::string error = validate(parameters); !error.empty()) return {StatusCode::kInvalidArgument, error};
+  balancer_parameters_ = parameters;
+  balancer_ = std::make_unique<ForceBalancer>(balancer_parameters_);
+  return Outcome::ok();
+}
+
+Outcome ControllerHost::balance(const BalancerCommand& command) {
+  if (controller_->mode() == ControllerMode::kUninitialized) return {StatusCode::kRobotNotReady, "the controller is not running yet"};
+  if (command.phase == BalancerPhase::kPress && balancer_->current().phase != BalancerPhase::kPress) {
+    if (controller_->mode() != ControllerMode::kStance || !stance_target_ || !stance_target_->swing_leg)
+      return {StatusCode::kRobotNotReady, "a press needs the stance mode with a lifted swing foot"};
+  }
+  const std::string error = balancer_->command(command, last_time_);
+  if (!error.empty()) return {StatusCode::kInvalidArgument, error};
+  if (command.phase == BalancerPhase::kPress && stance_target_ && stance_target_->swing_leg &&
+      balancer_->updater().updates() == 0 && !held_ && !retracting_) {
+    press_.leg = *stance_target_->swing_leg;
+    press_start_sole_ = controller_->output().target.sole[index(press_.leg)];
+  }
+  if (command.phase == BalancerPhase::kIdle) {
+    controller_->setCogOffset(Eigen::Vector2d::Zero());
+    held_ = retracting_ = false;
+  }
+  return Outcome::ok();
+}
+
+double ControllerHost::pressHeight(Leg leg) const {
+  const StateEstimate& e = estimate();
+  const Eigen::Isometry3d sole = e.waist * legForwardKinematics(model_.body.legs[index(leg)], measured_.joints[index(leg)]);
+  return sole.translation().z() - e.sole[index(otherLeg(leg))].translation().z();
+}
+
+void ControllerHost::tickBalancer(const robot::RobotMeasurement& m) {
+  bool fresh = true;
+  if (m.wrench_time.size() == m.wrenches.size()) {
+    if (last_wrench_time_.size() != m.wrench_time.size()) last_wrench_time_.assign(m.wrench_time.size(), -1.0);
+    fresh = m.wrench_time[index(press_.leg)] > last_wrench_time_[index(press_.leg)];
+    last_wrench_time_ = m.wrench_time;
+  }
+  press_.time = m.time;
+  press_.phase = balancer_->current().phase;
+  if (stance_target_ && stance_target_->swing_leg && balancer_->current().phase == BalancerPhase::kIdle)
+    press_.leg = *stance_target_->swing_leg;
+  if (estimate().valid) {
+    press_.force = m.wrenches[index(press_.leg)].force.z();
+    press_.position = pressHeight(press_.leg);
+  }
+  if (press_.phase == BalancerPhase::kIdle || !estimate().valid || controller_->mode() != ControllerMode::kStance) {
+    controller_->setCogOffset(Eigen::Vector2d::Zero());
+    press_.reference_force = 0.0;
+    press_.cog_offset.setZero();
+    if (press_.phase == BalancerPhase::kIdle) {
+      held_ = retracting_ = false;
+      press_.stopped = press_.aborted = false;
+      press_.abort = Outcome::ok();
+    }
+    return;
+  }
+  const std::size_t swing = index(press_.leg), support = index(otherLeg(press_.leg));
+  const StateEstimate& e = estimate();
+  const BodyTarget& commanded = controller_->output().target;
+  BalancerInput in;
+  in.time = m.time;
+  in.support_origin = e.sole[support].translation().head<2>();
+  in.support_yaw = yawOf(e.sole[support]);
+  in.swing = commanded.sole[swing].translation().head<2>();
+  in.force = m.wrenches[swing].force.z();
+  in.force_fresh = fresh;
+  in.commanded_height = commanded.sole[swing].translation().z() - commanded.sole[support].translation().z();
+  const double position = pressHeight(press_.leg);
+  // The support leg unloads by F_z as the pressing sole takes it, and the waist rises by F_z / k_robot
+  // over what the controller commanded: taken out, the measured amount is comparable to the commanded.
+  in.measured_height = position - (model_.leg_stiffness > 0.0 ? in.force / model_.leg_stiffness : 0.0);
+  const BalancerOutput& out = balancer_->update(in);
+  controller_->setCogOffset(out.cog_offset);
+  if (out.stop_stepping && !held_ && !out.aborted && stance_target_) {
+    held_ = true;
+    StanceTarget t = *stance_target_;
+    t.swing_sole = commanded.sole[swing];
+    hold_height_ = t.swing_sole.translation().z();
+    if (controller_->stance(t).empty()) stance_target_ = t;
+  }
+  if (out.aborted && !retracting_ && stance_target_) {
+    retracting_ = true;
+    StanceTarget t = *stance_target_;
+    t.swing_sole = press_start_sole_;
+    t.max_linear_velocity = std::max(t.max_linear_velocity, 0.05);
+    if (controller_->stance(t).empty()) stance_target_ = t;
+  }
+  press_.force = in.force;
+  press_.position = position;
+  press_.reference_force = out.reference_force;
+  press_.cog_offset = out.cog_offset;
+  const FootZmp& foot = controller_->output().balance.feet[support];
+  press_.zmp_valid = foot.contact;
+  press_.zmp_offset = foot.contact ? Eigen::Vector2d(foot.zmp.head<2>() - in.support_origin) : Eigen::Vector2d::Zero();
+  press_.stopped = out.stop_stepping;
+  press_.aborted = out.aborted;
+  press_.abort = out.abort;
+}
+
 Outcome ControllerHost::endStance() {
+  if (balancer_->current().phase != BalancerPhase::kIdle && balancer_->output().reference_force <= 0.0) {
+    balancer_->reset();
+    controller_->setCogOffset(Eigen::Vector2d::Zero());
+    held_ = retracting_ = false;
+  }
   const std::string error = controller_->endStance();
   if (!error.empty()) return {StatusCode::kRobotNotReady, error};
   return Outcome::ok();

@@ -263,6 +263,10 @@ const ControllerOutput& WalkingController::update(const MeasuredState& measured)
     if (!generator_.active()) finishWalk();
   } else {
     current_ = stance_.step();
+    if (mode_ == ControllerMode::kStance) {  // the ascertainment balancer's COG shift (Eq. 1)
+      current_.cog.head<2>() += cog_offset_;
+      current_.zmp_reference.head<2>() += cog_offset_;
+    }
   }
   const BodyTarget commanded = compensateTilt(measured, compensateCompliance(current_));
   BodyIkResult ik = solveIk(commanded);

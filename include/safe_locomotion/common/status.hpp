@@ -35,6 +35,8 @@ enum class StatusCode : std::uint8_t {
   kNonpositiveDisplacement = 42,
   kSteppingLimit = 43,
   kBalanceLimit = 44,
+  kFootholdCollapsed = 45,
+  kSensorTimeout = 46,
   // walking / simulation
   kFallDetected = 60,
   kUnreachableStep = 61,

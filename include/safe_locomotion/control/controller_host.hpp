@@ -6,6 +6,7 @@
 #pragma once
 
 #include "safe_locomotion/common/status.hpp"
+#include "safe_locomotion/control/force_balancer.hpp"
 #include "safe_locomotion/control/state_estimator.hpp"
 #include "safe_locomotion/control/walking_controller.hpp"
 #include "safe_locomotion/robot/robot_description.hpp"
@@ -59,6 +60,23 @@ struct HostRobotModel {
 /// Reads what the host needs out of the description; throws LegGeometryError / std::out_of_range.
 HostRobotModel makeHostRobotModel(const robot::RobotDescription& description, const Eigen::Vector3d& cog_in_waist);
 
+/// The pressing sole as the ascertainment balancer saw it at the last tick (what a driver publishes
+/// for the `foothold_ascertainment` node's record; the node itself reads F/T and tf).
+struct PressState {
+  double time{0.0};                ///< [s]
+  BalancerPhase phase{BalancerPhase::kIdle};
+  Leg leg{Leg::kRight};            ///< the pressing (swing) leg
+  double force{0.0};               ///< F_z of the pressing sole's F/T sensor [N]
+  double position{0.0};            ///< P_z: pressing sole (encoders, from the estimated waist) above the support sole [m]
+  double reference_force{0.0};     ///< f_ref in force [N]
+  Eigen::Vector2d cog_offset{Eigen::Vector2d::Zero()};  ///< Eq. 1 shift in force [m]
+  Eigen::Vector2d zmp_offset{Eigen::Vector2d::Zero()};  ///< support sole's measured CoP minus its origin [m]
+  bool zmp_valid{false};           ///< the support foot is in contact
+  bool stopped{false};             ///< stepping on stopped at the force limit; the sole holds
+  bool aborted{false};
+  Outcome abort;                   ///< the abort's code and sentence
+};
+
 class ControllerHost {
  public:
   /// `config`'s control period is the robot's; its compliance compensation is set from the
@@ -87,6 +105,19 @@ class ControllerHost {
   Outcome stance(const StanceTarget& target);
   /// Leaves the stance mode for standing once both feet are down and converged.
   Outcome endStance();
+  /// Parameters of the foothold ascertainment balancer; its mass and gravity are set from the robot
+  /// description and the host. Refused (kBusy) while a press is in force, kInvalidArgument when invalid
+  /// (the sentence of validate(), Eq. 4 with its numbers).
+  Outcome setBalancerParameters(BalancerParameters parameters);
+  /// A balancer command (the motion generator's): a press needs the stance mode with a lifted swing
+  /// foot; it acts from the next tick, beside the walking controller. kRobotNotReady / kInvalidArgument.
+  Outcome balance(const BalancerCommand& command);
+  const ForceBalancer& balancer() const { return *balancer_; }
+  const PressState& press() const { return press_; }
+  /// P_z of `leg` now: its sole from the encoders (no compliance) hung on the estimated waist, above
+  /// the other (support) sole's estimated pose [m].
+  double pressHeight(Leg leg) const;
+
   /// The next finished goal, oldest first.
   std::optional<WalkOutcome> takeOutcome();
 
@@ -111,6 +142,8 @@ class ControllerHost {
   void detectFall();
   void advanceGoals();
   void finish(std::uint64_t goal, StatusCode code, const std::string& message);
+  /// One balancer tick (before the controller's): Eq. 1-4 and the guards on this sample.
+  void tickBalancer(const robot::RobotMeasurement& m);
 
   HostRobotModel model_;
   WalkingControllerConfig config_;
@@ -132,6 +165,16 @@ class ControllerHost {
   std::optional<GaitParameters> pending_gait_;
   double pending_since_{0.0};
   std::deque<WalkOutcome> outcomes_;
+  // Foothold ascertainment balancer.
+  BalancerParameters balancer_parameters_;
+  std::unique_ptr<ForceBalancer> balancer_;
+  PressState press_;
+  std::optional<StanceTarget> stance_target_;  ///< the last accepted stance target
+  Eigen::Isometry3d press_start_sole_{Eigen::Isometry3d::Identity()};  ///< commanded swing sole when the press began
+  bool held_{false};          ///< stepping on stopped: the sole is held at hold_height_
+  double hold_height_{0.0};   ///< [m]
+  bool retracting_{false};    ///< an abort: the sole goes back to press_start_sole_
+  std::vector<double> last_wrench_time_;
 };
 
 }  // namespace safe_locomotion::control

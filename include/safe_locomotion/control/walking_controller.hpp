@@ -86,6 +86,12 @@ class WalkingController {
   /// Leaves the stance mode for standing once both feet are down and converged; "" or an error.
   std::string endStance();
 
+  /// Horizontal COG offset added to the stance mode's COG each tick (the foothold ascertainment
+  /// balancer's Eq. 1 shift, set by the controller host every tick; zero leaves the stance as it is;
+  /// ignored while walking) [m].
+  void setCogOffset(const Eigen::Vector2d& offset) { cog_offset_ = offset.allFinite() ? offset : Eigen::Vector2d::Zero(); }
+  const Eigen::Vector2d& cogOffset() const { return cog_offset_; }
+
   /// Uses the whole-body COG of `mass` (leg motion included) instead of the fixed cog_in_waist to
   /// place the waist; an empty model switches back.
   void setMassModel(BodyMassModel mass);
@@ -140,6 +146,7 @@ class WalkingController {
   std::array<Eigen::Vector3d, 2> sole_tilt_{Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero()};  ///< [rad]
   std::array<double, 2> filtered_load_{0.0, 0.0};  ///< low-passed planned normal load per foot [N]
   Eigen::Vector2d sole_size_{0.22, 0.13};  ///< sole rectangle for the stance COG check [m]
+  Eigen::Vector2d cog_offset_{Eigen::Vector2d::Zero()};  ///< balancer COG offset in stance [m]
 };
 
 }  // namespace safe_locomotion::control

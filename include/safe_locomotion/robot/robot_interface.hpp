@@ -39,6 +39,9 @@ struct RobotMeasurement {
   Eigen::VectorXd q;             ///< joint encoders [rad]
   Eigen::VectorXd dq;            ///< joint velocities [rad/s]
   std::vector<Wrench> wrenches;  ///< per force sensor, in its frame
+  /// When each wrench was sampled [s]; empty: every wrench is fresh at `time`. A sensor whose stamp
+  /// stops advancing has stopped streaming (its wrench is then the last one it sent).
+  std::vector<double> wrench_time;
   ImuReading imu;
 };
 

@@ -7,6 +7,7 @@
 #include "safe_locomotion/sim/simulator.hpp"
 
 #include <functional>
+#include <vector>
 
 namespace safe_locomotion::sim {
 
@@ -22,6 +23,11 @@ class SimulatedRobot : public robot::RobotInterface {
   const robot::RobotMeasurement& read() override { return measurement_; }
   void write(const Eigen::VectorXd& q_ref) override;
 
+  /// Fault injection: force sensor `sensor` (hardware.force_sensors order) stops streaming from
+  /// simulated time `from` until `until` [s]: read() holds its last wrench and its wrench_time. Throws
+  /// std::out_of_range for a sensor that does not exist (checked at the next read).
+  void setForceSensorDropout(std::size_t sensor, double from, double until);
+
  private:
   void onStep(const RobotState& state, Eigen::VectorXd& q_ref);
 
@@ -29,6 +35,11 @@ class SimulatedRobot : public robot::RobotInterface {
   std::function<void()> tick_;
   robot::RobotMeasurement measurement_;
   Eigen::VectorXd* q_ref_{nullptr};  ///< the hook's references, valid during tick_
+  struct Dropout {
+    std::size_t sensor{0};
+    double from{0.0}, until{0.0};
+  };
+  std::vector<Dropout> dropouts_;
 };
 
 }  // namespace safe_locomotion::sim
