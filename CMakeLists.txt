@@ -105,6 +105,7 @@ include(cmake/planner.cmake)
 include(cmake/control.cmake)
 include(cmake/sim.cmake)
 include(cmake/walking.cmake)
+include(cmake/ascertainment.cmake)
 include(cmake/perception.cmake)
 include(cmake/mapping.cmake)
 # ROS wrappers and nodes: one file per node family, after ros.cmake makes ROS headers visible.

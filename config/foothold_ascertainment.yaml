@@ -32,6 +32,7 @@ balancer:
   contact_threshold: 10.0     # F_z^th of Eq. 5: contact above it [N]
   force_only_reference: 150.0 # f_ref of the force_only method [N]
   stepping_tolerance: 0.002   # stepping on aborts when the actual amount departs from the reference by more [m]
+  force_filter_time: 0.05     # the stop and collapse checks use F_z low-passed with this time constant [s]
   collapse_ratio: 0.5         # the foothold gave way when F_z falls below this share of its peak [-]
   collapse_min_peak: 40.0     # ... once the peak exceeded this [N]
   sensor_timeout: 0.02        # no fresh F/T sample of the pressing foot for this long aborts [s]
@@ -49,7 +50,8 @@ zmp_limit:
 
 # Eq. 5 estimator (safety library; F_th is balancer.contact_threshold).
 estimator:
-  max_force_std: 5.0          # largest standard deviation of F_z in the check window [N]
+  max_force_std: 8.0          # largest standard deviation of F_z in the check window [N]; a sole pressing only its
+                              # front row on the stiff metal frame chatters at ~26 Hz with 5.3 N around its mean
   max_force_drift: 5.0        # largest |slope of F_z| x window length [N]
   max_position_drift: 0.0005  # largest |slope of P_z| x window length [m]
   crossing_force_band: 5.0    # half width of the F_z band fitted at the F_th crossings [N], < F_th

@@ -46,7 +46,7 @@ void load(const YamlReader& r, AscertainmentConfig& out) {
   }
   if (const YAML::Node b = root["balancer"]) {
     r.expectKeys(b, "balancer", {"gain", "update_rate", "blend_time", "max_force", "contact_threshold", "force_only_reference",
-                                 "stepping_tolerance", "collapse_ratio", "collapse_min_peak", "sensor_timeout", "abort_time",
+                                 "stepping_tolerance", "force_filter_time", "collapse_ratio", "collapse_min_peak", "sensor_timeout", "abort_time",
                                  "mass", "gravity"});
     BalancerParameters& p = c.balancer;
     r.read(b, "gain", "balancer", p.force.gain);
@@ -56,6 +56,7 @@ void load(const YamlReader& r, AscertainmentConfig& out) {
     r.read(b, "contact_threshold", "balancer", p.contact_threshold);
     r.read(b, "force_only_reference", "balancer", p.force_only_reference);
     r.read(b, "stepping_tolerance", "balancer", p.stepping.tolerance);
+    r.read(b, "force_filter_time", "balancer", p.force_filter_time);
     r.read(b, "collapse_ratio", "balancer", p.collapse_ratio);
     r.read(b, "collapse_min_peak", "balancer", p.collapse_min_peak);
     r.read(b, "sensor_timeout", "balancer", p.sensor_timeout);

@@ -257,7 +257,12 @@ Outcome ControllerHost::balance(const BalancerCommand& command) {
 double ControllerHost::pressHeight(Leg leg) const {
   const StateEstimate& e = estimate();
   const Eigen::Isometry3d sole = e.waist * legForwardKinematics(model_.body.legs[index(leg)], measured_.joints[index(leg)]);
-  return sole.translation().z() - e.sole[index(otherLeg(leg))].translation().z();
+  // The ground under the support sole (its rubber's modelled compression above the sole frame): it
+  // does not move while the support sole carries the robot, whereas the sole frame rises as the
+  // rubber unloads.
+  const std::size_t s = index(otherLeg(leg));
+  const double ground = (e.sole[s] * Eigen::Translation3d(0.0, 0.0, estimator_->rubberCompression()[s])).translation().z();
+  return sole.translation().z() - ground;
 }
 
 void ControllerHost::tickBalancer(const robot::RobotMeasurement& m) {

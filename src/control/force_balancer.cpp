@@ -49,6 +49,8 @@ std::string validate(const BalancerParameters& p) {
   if (!(p.contact_threshold < p.force.max_force))
     return "balancer: contact_threshold F_th must be below the reference force limit max_force [N]";
   if (!positive(p.force_only_reference)) return "balancer: force_only_reference must be > 0 [N]";
+  if (!(std::isfinite(p.force_filter_time) && p.force_filter_time >= 0.0 && p.force_filter_time <= 1.0))
+    return "balancer: force_filter_time must be in [0, 1] [s]";
   if (!(p.collapse_ratio > 0.0 && p.collapse_ratio < 1.0)) return "balancer: collapse_ratio must be in (0, 1) [-]";
   if (!(std::isfinite(p.collapse_min_peak) && p.collapse_min_peak > p.contact_threshold))
     return "balancer: collapse_min_peak must be > contact_threshold [N]";
@@ -95,6 +97,7 @@ std::string ForceBalancer::command(const BalancerCommand& c, double time) {
       guard_.reset();
       press_start_ = time;
       last_fresh_ = time;
+      last_time_ = time;
       ramping_ = false;
       return "";
     case BalancerPhase::kRelease:
@@ -138,12 +141,17 @@ const BalancerOutput& ForceBalancer::update(const BalancerInput& in) {
     abort(in.time, StatusCode::kSensorTimeout, text);
   }
   output_.direction = steppingDirection(in.support_origin, in.support_yaw, in.swing);
+  const double dt = std::max(0.0, in.time - last_time_);
+  last_time_ = in.time;
+  const double alpha = parameters_.force_filter_time > 0.0 ? 1.0 - std::exp(-dt / parameters_.force_filter_time) : 1.0;
+  output_.filtered_force += alpha * (force - output_.filtered_force);
+  const double filtered = output_.filtered_force;
   if (command_.phase == BalancerPhase::kPress && !output_.aborted) {
-    output_.peak_force = std::max(output_.peak_force, force);
+    output_.peak_force = std::max(output_.peak_force, filtered);
     // The foothold gave way: the force collapses while the sole is held or still pressing.
-    if (output_.peak_force > parameters_.collapse_min_peak && force < parameters_.collapse_ratio * output_.peak_force) {
+    if (output_.peak_force > parameters_.collapse_min_peak && filtered < parameters_.collapse_ratio * output_.peak_force) {
       char text[200];
-      std::snprintf(text, sizeof text, "the foothold gave way: F_z fell from its peak %.1f N to %.1f N", output_.peak_force, force);
+      std::snprintf(text, sizeof text, "the foothold gave way: F_z fell from its peak %.1f N to %.1f N", output_.peak_force, filtered);
       abort(in.time, StatusCode::kFootholdCollapsed, text);
     }
     if (!output_.aborted && guard_.update(in.commanded_height, in.measured_height, force > parameters_.contact_threshold))
@@ -174,10 +182,10 @@ const BalancerOutput& ForceBalancer::update(const BalancerInput& in) {
   output_.reference_force = reference;
   // Stepping on stops at the force limit (the force-only method: at its reference force).
   if (command_.phase == BalancerPhase::kPress && !output_.aborted && !output_.stop_stepping) {
-    if (command_.method == BalanceMethod::kPositionAndForce && force >= parameters_.force.max_force)
+    if (command_.method == BalanceMethod::kPositionAndForce && filtered >= parameters_.force.max_force)
       output_.stop_stepping = true;
     if (command_.method == BalanceMethod::kForceOnly &&
-        force >= (command_.reference_force > 0.0 ? command_.reference_force : parameters_.force_only_reference))
+        filtered >= (command_.reference_force > 0.0 ? command_.reference_force : parameters_.force_only_reference))
       output_.stop_stepping = true;
   }
   // Eq. 1 around the support sole's origin, limited by x_Z^lim (Eq. 3-4).

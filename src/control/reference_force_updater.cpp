@@ -25,7 +25,7 @@ ReferenceForceUpdater::ReferenceForceUpdater(const ReferenceForceParameters& par
 void ReferenceForceUpdater::start(double time) {
   state_ = State::kUpdating;
   start_time_ = time;
-  reference_ = 0.0;
+  reference_ = previous_ = 0.0;
   output_ = 0.0;
   last_actual_ = 0.0;
   updates_ = 0;
@@ -57,11 +57,16 @@ double ReferenceForceUpdater::update(double time, double actual) {
       const long due = static_cast<long>(std::floor((time - start_time_) / period + 1e-9)) + 1;
       const double sample = std::max(0.0, last_actual_);  // guard: no negative growth
       while (updates_ < due) {
+        previous_ = reference_;
         reference_ = std::clamp(referenceForceStep(reference_, sample, parameters_.gain), 0.0, parameters_.max_force);
         ++updates_;
       }
+      // Between two updates the output moves linearly from the previous f_ref to the new one, so the
+      // COG of Eq. 1 moves smoothly at the control rate instead of in 1 / update_rate steps.
+      const double since = (time - start_time_) / period - static_cast<double>(updates_ - 1);
+      const double interpolated = previous_ + std::clamp(since, 0.0, 1.0) * (reference_ - previous_);
       const double blend = parameters_.blend_time > 0.0 ? std::clamp((time - start_time_) / parameters_.blend_time, 0.0, 1.0) : 1.0;
-      output_ = blend * reference_;
+      output_ = blend * interpolated;
       break;
     }
     case State::kReleasing: {

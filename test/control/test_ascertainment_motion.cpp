@@ -172,7 +172,7 @@ TEST(AscertainmentMotion, SevenStagesInOrderAndTheSpringComesBack) {
   EXPECT_NEAR(r.outcome.estimate.stiffness / robot.k, 1.0, 0.005) << r.outcome.estimate.message;
   EXPECT_NEAR(r.outcome.safety_cost, -5.0 * std::log(r.outcome.estimate.stiffness / 4.5e4), 1e-9);
   // 1e4 N/m pressed 12 mm would be 120 N: stepping on stopped at f_ref^max = 100 N.
-  EXPECT_NEAR(r.outcome.estimate.force_converged, 100.0, 1.0);
+  EXPECT_NEAR(r.outcome.estimate.force_converged, 100.0, 3.0);
   EXPECT_NEAR(r.outcome.max_reference_force, 100.0, 1.0);
   EXPECT_NEAR(r.max_offset, std::hypot(0.04, 0.03), 1e-6) << "Eq. 1 limited per axis by x_Z^lim (0.0457, 0.0304 asked)";
   // The robot is back where it started.

@@ -56,10 +56,10 @@ TEST(ForceBalancer, ShiftsTheCogByEquationOneForTheUpdatedReference) {
   }
   // A 1e4 N/m sponge pressed 12 mm gives 120 N, more than f_ref^max = 100 N: stepping stopped there.
   EXPECT_TRUE(p.balancer.output().stop_stepping);
-  EXPECT_NEAR(p.force(), 100.0, 1.0);
+  EXPECT_NEAR(p.force(), 100.0, 3.0) << "the low-passed force (50 ms) reached 100 N";
   // f_ref has converged to the actual force (K = 0.02 at 50 Hz: 1 s time constant) and Eq. 3-4 limit
   // the shift: 100 N x 0.30 m / 657 N = 45.7 mm, limited to 40 mm.
-  EXPECT_NEAR(p.balancer.output().reference_force, p.force(), 1.0);
+  EXPECT_NEAR(p.balancer.output().reference_force, std::min(100.0, p.force()), 1.0);
   EXPECT_NEAR(p.balancer.output().cog_offset.norm(), 0.04, 1e-9);
 }
 
@@ -101,7 +101,7 @@ TEST(ForceBalancer, ForceOnlyOnASoftFootholdTripsTheSteppingGuard) {
   EXPECT_LT(p.force(), 150.0);
 }
 
-TEST(ForceBalancer, CollapseAbortsWithinOneTick) {
+TEST(ForceBalancer, CollapseAbortsWithinTheForceFilterTime) {
   Press p{ForceBalancer(parameters()), 2.0e4};
   p.collapse_at = 60.0;
   p.balancer.command({BalancerPhase::kPress, BalanceMethod::kPositionAndForce, 0.0, 5.0}, 0.0);
@@ -115,7 +115,9 @@ TEST(ForceBalancer, CollapseAbortsWithinOneTick) {
   }
   ASSERT_TRUE(p.balancer.output().aborted);
   EXPECT_EQ(p.balancer.output().abort.code, StatusCode::kFootholdCollapsed) << p.balancer.output().abort.message;
-  EXPECT_EQ(ticks_after, 0) << "reacted on the first tick with the collapsed force";
+  // The low-passed force (50 ms) falls below half its peak 35 ms after the collapse.
+  EXPECT_LE(ticks_after, 40) << "reacted within the force filter's time";
+  EXPECT_GE(ticks_after, 30);
   // The COG goes back over abort_time.
   for (int i = 0; i < 600; ++i) p.tick();
   EXPECT_TRUE(p.balancer.output().cog_offset.isZero());

@@ -55,6 +55,8 @@ class WalkingRig {
   explicit WalkingRig(scenario::Scenario scene);
 
   sim::Simulator& sim() { return *sim_; }
+  /// The simulator as the host's robot interface (fault injection: F/T dropout).
+  sim::SimulatedRobot& robot() { return *robot_; }
   sc::ControllerHost& host() { return *host_; }
   const sc::WalkingController& controller() const { return host_->controller(); }
   const robot::RobotDescription& description() const { return description_; }

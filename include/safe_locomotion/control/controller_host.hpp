@@ -67,7 +67,7 @@ struct PressState {
   BalancerPhase phase{BalancerPhase::kIdle};
   Leg leg{Leg::kRight};            ///< the pressing (swing) leg
   double force{0.0};               ///< F_z of the pressing sole's F/T sensor [N]
-  double position{0.0};            ///< P_z: pressing sole (encoders, from the estimated waist) above the support sole [m]
+  double position{0.0};            ///< P_z: pressing sole (encoders, from the estimated waist) above the ground under the support sole [m]
   double reference_force{0.0};     ///< f_ref in force [N]
   Eigen::Vector2d cog_offset{Eigen::Vector2d::Zero()};  ///< Eq. 1 shift in force [m]
   Eigen::Vector2d zmp_offset{Eigen::Vector2d::Zero()};  ///< support sole's measured CoP minus its origin [m]
@@ -114,8 +114,9 @@ class ControllerHost {
   Outcome balance(const BalancerCommand& command);
   const ForceBalancer& balancer() const { return *balancer_; }
   const PressState& press() const { return press_; }
-  /// P_z of `leg` now: its sole from the encoders (no compliance) hung on the estimated waist, above
-  /// the other (support) sole's estimated pose [m].
+  /// P_z of `leg` now: its sole from the encoders (no compliance of its own) hung on the estimated
+  /// waist, above the ground under the other (support) sole [m]. What tf gives for the sole frame
+  /// in odom, less a constant while the support sole stands.
   double pressHeight(Leg leg) const;
 
   /// The next finished goal, oldest first.

@@ -47,6 +47,7 @@ struct BalancerParameters {
   SteppingGuardParameters stepping;   ///< reference stepping amount and tolerance
   double contact_threshold{10.0};     ///< F_th [N], > 0
   double force_only_reference{150.0}; ///< f_ref of the force-only method [N], > 0
+  double force_filter_time{0.05};     ///< the stop and collapse checks use F_z low-passed with this time constant [s], >= 0
   double collapse_ratio{0.5};         ///< the foothold gave way when F_z falls below this share of its peak [-], in (0, 1)
   double collapse_min_peak{40.0};     ///< ... once the peak exceeded this [N], > contact_threshold
   double sensor_timeout{0.02};        ///< no fresh F/T sample for this long aborts [s], > 0
@@ -87,7 +88,8 @@ struct BalancerOutput {
   bool aborted{false};             ///< an abort is in force: retract the sole, the COG returns
   Outcome abort;                   ///< the abort's code and sentence (kOk when none)
   SteppingDirection direction{SteppingDirection::kForward};
-  double peak_force{0.0};          ///< largest F_z since the press began [N]
+  double peak_force{0.0};          ///< largest low-passed F_z since the press began [N]
+  double filtered_force{0.0};      ///< low-passed F_z [N]
 };
 
 class ForceBalancer {
@@ -123,6 +125,7 @@ class ForceBalancer {
   double ramp_duration_{0.0};
   double ramp_from_{0.0};       ///< f_ref when the ramp began [N]
   bool ramping_{false};
+  double last_time_{0.0};
 };
 
 }  // namespace safe_locomotion::control

@@ -27,8 +27,9 @@ double referenceForceStep(double reference, double actual, double gain);
 /// the foothold) counts as 0, and f_ref never goes below 0, so the COG shift of Eq. 1 never points
 /// away from the foothold. The updates fall on multiples of 1 / update_rate of the control time, so
 /// the result does not depend on how often update() is called between them (nor on how fast the
-/// simulation runs). The output is f_ref times a blend weight that rises linearly over blend_time after
-/// start(). release(duration) stops the updates (stepping off "without K") and ramps the output
+/// simulation runs). The output is f_ref, interpolated linearly between the last two updates (it lags
+/// one update period, and the COG it shifts moves at the control rate, not in steps), times a blend
+/// weight that rises linearly over blend_time after start(). release(duration) stops the updates (stepping off "without K") and ramps the output
 /// linearly from its current value to 0 over `duration`.
 class ReferenceForceUpdater {
  public:
@@ -65,6 +66,7 @@ class ReferenceForceUpdater {
   double release_duration_{0.0};
   double release_from_{0.0};
   double reference_{0.0};
+  double previous_{0.0};  ///< f_ref before the last update [N]
   double output_{0.0};
   double last_actual_{0.0};
   long updates_{0};
