@@ -6,7 +6,7 @@ target_include_directories(${PROJECT_NAME}_ascertainment_support PUBLIC test/sup
 target_link_libraries(${PROJECT_NAME}_ascertainment_support PUBLIC ${PROJECT_NAME}_test_support)
 
 if(CATKIN_ENABLE_TESTING)
-  foreach(name ascertainment_table3)
+  foreach(name ascertainment_table3 ascertainment_safety ascertainment_methods)
     catkin_add_gtest(test_${name} test/ascertainment/test_${name}.cpp WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
     target_link_libraries(test_${name} ${PROJECT_NAME}_ascertainment_support)
   endforeach()

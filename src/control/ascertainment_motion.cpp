@@ -113,6 +113,7 @@ Outcome AscertainmentMotion::start(const AscertainmentRequest& request, const As
   aborting_ = false;
   abort_reason_ = Outcome::ok();
   max_zmp_ = max_reference_ = 0.0;
+  external_record_ = false;
   stage_begin_.fill(0.0);
   stage_end_.fill(0.0);
   time_ = robot.time;
@@ -195,14 +196,18 @@ void AscertainmentMotion::plan() {
   cog_back_move_ = add(AscertainmentStage::kReturn, stance(start_.cog, false, from, motion_.cog_speed),
                        travel(cog_on_support, start_.cog, motion_.cog_speed) + settle);
   moves_[cog_back_move_].next = kEnd;  // then done
-  // An abort's retreat: f_ref to 0 and the sole back to the approach height, then stage 7.
-  retreat_move_ = add(AscertainmentStage::kReturn,
-                      stance(cog_on_support, true, approach, std::max(motion_.swing_speed, 0.02)), balancer_.abort_time + 0.1);
+  // An abort's retreat: the sole holds while f_ref (and the COG) go back over abort_time, then it
+  // rises to the approach height; then stage 7.
+  retreat_move_ = add(AscertainmentStage::kReturn, {}, balancer_.abort_time + 0.05);
+  moves_[retreat_move_].send_stance = false;
   moves_[retreat_move_].has_balancer = true;
   moves_[retreat_move_].balancer.phase = BalancerPhase::kRelease;
   moves_[retreat_move_].balancer.method = request_.method;
   moves_[retreat_move_].balancer.release_time = balancer_.abort_time;
-  moves_[retreat_move_].next = return_move_;
+  i = add(AscertainmentStage::kReturn, stance(cog_on_support, true, approach, std::max(motion_.swing_speed, 0.02)),
+          (motion_.approach_height + motion_.stepping_amount + extra) / std::max(motion_.swing_speed, 0.02) + 0.1);
+  moves_[retreat_move_].next = i;
+  moves_[i].next = return_move_;
 }
 
 void AscertainmentMotion::enter(std::size_t index, double time) {
@@ -221,6 +226,7 @@ void AscertainmentMotion::enter(std::size_t index, double time) {
   }
   if (stage_ == AscertainmentStage::kCheck) window_.begin = time;
   if (before == AscertainmentStage::kCheck && stage_ != AscertainmentStage::kCheck) window_.end = time;
+  // Moves entered within one update accumulate: the latest stance target and balancer command win.
   if (m.send_stance) {
     pending_.stance_changed = true;
     pending_.stance = m.target;
@@ -228,6 +234,18 @@ void AscertainmentMotion::enter(std::size_t index, double time) {
   if (m.has_balancer) {
     pending_.balancer_changed = true;
     pending_.balancer = m.balancer;
+  }
+  pending_.command_time = time;
+  // The next move ahead of time, for the robot's schedule.
+  pending_.has_next = false;
+  if (m.next < moves_.size()) {
+    const Move& n = moves_[m.next];
+    pending_.has_next = n.send_stance || n.has_balancer;
+    pending_.next.time = time + m.duration;
+    pending_.next.has_stance = n.send_stance;
+    pending_.next.stance = n.target;
+    pending_.next.has_balancer = n.has_balancer;
+    pending_.next.balancer = n.balancer;
   }
 }
 
@@ -273,6 +291,22 @@ void AscertainmentMotion::finish(double time) {
   if (outcome_.estimate.ok()) outcome_.safety_cost = safety::safetyCost(outcome_.estimate.stiffness, cost_);
 }
 
+void AscertainmentMotion::record(const AscertainmentSample& sample, bool zmp_valid) {
+  external_record_ = true;
+  if (!active()) return;
+  // The press (stages 3-6 and the first second of 7) for Eq. 5 and the Fig. 4 series.
+  const bool pressing = stage_ >= AscertainmentStage::kStepOn && stage_ <= AscertainmentStage::kStepOff;
+  const bool after = stage_ == AscertainmentStage::kReturn && !samples_.empty() && sample.time - stage_begin_[7] < 1.0;
+  if (!(pressing || after) || !std::isfinite(sample.force) || !std::isfinite(sample.position) || !std::isfinite(sample.time))
+    return;
+  if (!samples_.empty() && sample.time <= samples_.back().time) return;
+  AscertainmentSample s = sample;
+  s.stage = stage_;
+  samples_.push_back(s);
+  max_reference_ = std::max(max_reference_, s.reference_force);
+  if (zmp_valid) max_zmp_ = std::max(max_zmp_, s.zmp_offset.norm());
+}
+
 const MotionOutput& AscertainmentMotion::update(const MotionInput& in) {
   if (active()) {
     time_ = in.time;
@@ -284,14 +318,9 @@ const MotionOutput& AscertainmentMotion::update(const MotionInput& in) {
     } else {
       if (in.balancer_aborted && !aborting_)
         abortMotion(in.time, in.balancer_abort.isOk() ? Outcome{StatusCode::kInternalError, "balancer aborted"} : in.balancer_abort);
-      // Record the press (stages 3-6 and the first second of 7) for Eq. 5 and the Fig. 4 series.
-      const bool pressing = stage_ >= AscertainmentStage::kStepOn && stage_ <= AscertainmentStage::kStepOff;
-      const bool after = stage_ == AscertainmentStage::kReturn && !samples_.empty() && in.time - stage_begin_[7] < 1.0;
-      if ((pressing || after) && std::isfinite(in.force) && std::isfinite(in.position) &&
-          (samples_.empty() || in.time > samples_.back().time)) {
-        samples_.push_back({in.time, in.force, in.position, in.reference_force, in.zmp_offset, stage_});
-        max_reference_ = std::max(max_reference_, in.reference_force);
-        if (in.zmp_valid) max_zmp_ = std::max(max_zmp_, in.zmp_offset.norm());
+      if (!external_record_) {
+        record({in.time, in.force, in.position, in.reference_force, in.zmp_offset, stage_}, in.zmp_valid);
+        external_record_ = false;
       }
       // Advance (several moves may end within one update when updates come seldom).
       while (active() && in.time >= move_start_ + moves_[move_].duration)

@@ -78,6 +78,7 @@ void ControllerHost::rebuild() {
   stance_target_.reset();
   held_ = retracting_ = false;
   last_wrench_time_.clear();
+  schedule_.clear();
 }
 
 void ControllerHost::legReadings(const robot::RobotMeasurement& m, std::array<LegJoints, 2>& q,
@@ -139,6 +140,7 @@ void ControllerHost::tick() {
   if (controller_->mode() == ControllerMode::kUninitialized && !startController(m)) return;
   measured_ = measure(m);
   detectFall();
+  applySchedule();
   tickBalancer(m);
   const ControllerOutput& out = controller_->update(measured_);
   for (std::size_t leg = 0; leg < 2; ++leg)
@@ -215,7 +217,8 @@ Outcome ControllerHost::stance(const StanceTarget& target) {
   // While pressing, a held (stopped) or retracting sole never goes lower than where it was stopped.
   if (balancer_->current().phase != BalancerPhase::kIdle && t.swing_leg && *t.swing_leg == press_.leg &&
       t.swing_sole.translation().allFinite()) {
-    if (retracting_) t.swing_sole.translation().z() = std::max(t.swing_sole.translation().z(), press_start_sole_.translation().z());
+    if (retracting_ && retract_at_ > 0.0) t.swing_sole = controller_->output().target.sole[index(press_.leg)];  // holding
+    else if (retracting_) t.swing_sole.translation().z() = std::max(t.swing_sole.translation().z(), press_start_sole_.translation().z());
     else if (held_) t.swing_sole.translation().z() = std::max(t.swing_sole.translation().z(), hold_height_);
   }
   const std::string error = controller_->stance(t);
@@ -254,6 +257,47 @@ Outcome ControllerHost::balance(const BalancerCommand& command) {
   return Outcome::ok();
 }
 
+Outcome ControllerHost::schedule(double time, const std::optional<StanceTarget>& stance,
+                                 const std::optional<BalancerCommand>& command) {
+  if (!std::isfinite(time)) return {StatusCode::kInvalidArgument, "schedule: time is not finite"};
+  // A command supersedes the queued ones of its kind at or after its time.
+  for (Scheduled& q : schedule_) {
+    if (q.time < time) continue;
+    if (stance) q.stance.reset();
+    if (command) q.balancer.reset();
+  }
+  while (!schedule_.empty() && !schedule_.back().stance && !schedule_.back().balancer) schedule_.pop_back();
+  if (time > last_time_) {
+    Scheduled entry{time, stance, command};
+    auto at = schedule_.begin();
+    while (at != schedule_.end() && at->time <= time) ++at;
+    schedule_.insert(at, entry);
+    return Outcome::ok("scheduled");
+  }
+  // Due now: the balancer first (a press goes with the stance target of its move).
+  Outcome result = Outcome::ok();
+  if (command) result = balance(*command);
+  if (stance && result.isOk()) result = this->stance(*stance);
+  return result;
+}
+
+void ControllerHost::applySchedule() {
+  if (fallen_ || press_.aborted) {
+    schedule_.clear();
+    return;
+  }
+  while (!schedule_.empty() && schedule_.front().time <= last_time_) {
+    const Scheduled q = schedule_.front();
+    schedule_.pop_front();
+    if (q.balancer) {
+      if (const Outcome o = balance(*q.balancer); !o.isOk()) schedule_error_ = o.message;
+    }
+    if (q.stance) {
+      if (const Outcome o = stance(*q.stance); !o.isOk()) schedule_error_ = o.message;
+    }
+  }
+}
+
 double ControllerHost::pressHeight(Leg leg) const {
   const StateEstimate& e = estimate();
   const Eigen::Isometry3d sole = e.waist * legForwardKinematics(model_.body.legs[index(leg)], measured_.joints[index(leg)]);
@@ -286,6 +330,7 @@ void ControllerHost::tickBalancer(const robot::RobotMeasurement& m) {
     press_.cog_offset.setZero();
     if (press_.phase == BalancerPhase::kIdle) {
       held_ = retracting_ = false;
+      retract_at_ = 0.0;
       press_.stopped = press_.aborted = false;
       press_.abort = Outcome::ok();
     }
@@ -316,10 +361,21 @@ void ControllerHost::tickBalancer(const robot::RobotMeasurement& m) {
     if (controller_->stance(t).empty()) stance_target_ = t;
   }
   if (out.aborted && !retracting_ && stance_target_) {
+    // An abort: the sole holds where it is while f_ref (and the COG) go back over abort_time, then
+    // it retracts to where the press began. Lifting a loaded sole at once would leave the COG over it.
     retracting_ = true;
     StanceTarget t = *stance_target_;
+    t.swing_sole = commanded.sole[swing];
+    hold_height_ = t.swing_sole.translation().z();
+    held_ = true;
+    retract_at_ = m.time + balancer_parameters_.abort_time;
+    if (controller_->stance(t).empty()) stance_target_ = t;
+  }
+  if (retracting_ && retract_at_ > 0.0 && m.time >= retract_at_ && stance_target_) {
+    retract_at_ = 0.0;
+    StanceTarget t = *stance_target_;
     t.swing_sole = press_start_sole_;
-    t.max_linear_velocity = std::max(t.max_linear_velocity, 0.05);
+    t.max_linear_velocity = std::max(t.max_linear_velocity, 0.02);
     if (controller_->stance(t).empty()) stance_target_ = t;
   }
   press_.force = in.force;

@@ -62,13 +62,14 @@ Appearance readAppearance(const YamlField& field) {
 }
 
 Material readMaterial(const std::string& name, const YamlField& field) {
-  field.expectMap({"label_id", "stiffness", "damping", "friction", "appearance"});
+  field.expectMap({"label_id", "stiffness", "damping", "friction", "collapse_force", "appearance"});
   Material material;
   material.name = name;
   material.label_id = static_cast<std::uint8_t>(field.required("label_id").integer(0, 255));
   material.stiffness = field.required("stiffness").positive("[N/m]");
   if (auto f = field.optional("damping")) material.damping = f->positive("[N s/m]");
   if (auto f = field.optional("friction")) material.friction = f->nonNegative("[-]");
+  if (auto f = field.optional("collapse_force")) material.collapse_force = f->positive("[N]");
   if (auto f = field.optional("appearance")) material.appearance = readAppearance(*f);
   return material;
 }

@@ -124,7 +124,7 @@ void generateContacts(OdeWorld& world, const SimConfig& config) {
       const double box[6] = {p[0] - r, p[0] + r, p[1] - r, p[1] + r, p[2] - r, p[2] + r};
       bool touched = false;
       for (const int i : world.sole_candidates) {
-        if (!overlaps(box, world.env[i].aabb)) continue;
+        if (world.env[i].collapsed || !overlaps(box, world.env[i].aabb)) continue;
         OdeWorld::SoleHit hit{};
         if (dCollide(points[k], world.env[i].geom, 1, &hit.contact.geom, sizeof(dContact)) == 0) continue;
         hit.env = i;
@@ -143,8 +143,10 @@ void generateContacts(OdeWorld& world, const SimConfig& config) {
       sensor.anchor_env.assign(points.size(), -1);
     }
     sensor.hit.assign(points.size(), false);
+    sensor.collapsible_env = -1;
     for (OdeWorld::SoleHit& hit : world.sole_hits) {
       sensor.hit[static_cast<std::size_t>(hit.point)] = true;
+      if (world.materials[world.env[hit.env].material].collapse_force > 0.0) sensor.collapsible_env = hit.env;
       if (reduce && !world.sensors[s].corner[hit.point]) continue;
       const int material = world.env[hit.env].material;
       const SoftConstraint& soft = reduce ? world.sole_soft_corners[material] : world.sole_soft[material];

@@ -117,6 +117,7 @@ struct OdeWorld {
     std::vector<Eigen::Vector3d> anchor;
     std::vector<int> anchor_env;
     std::vector<bool> hit;  ///< scratch: the point touches something this step
+    int collapsible_env{-1};  ///< an env geom of a material with a collapse_force this sole touches (-1: none)
   };
   std::vector<Sensor> sensors;
   std::vector<dJointFeedback> feedback;  ///< sized once: ODE keeps pointers into it
@@ -128,6 +129,7 @@ struct OdeWorld {
     int material{0};
     dBodyID body{nullptr};  ///< null for fixed geometry
     double aabb[6]{};
+    bool collapsed{false};  ///< its material's collapse_force was exceeded: it no longer carries a sole
   };
   std::vector<EnvGeom> env;               ///< [0] is the floor, then objects in scenario order
   std::vector<int> free_env;              ///< indices into env of the free objects (with a body)

@@ -244,6 +244,11 @@ void Simulator::readSensors() {
     Wrench& out = state_.wrenches[s];
     out.force = frame.linear().transpose() * force;
     out.torque = frame.linear().transpose() * torque;
+    // A foothold of a collapsing material gives way once the sole presses it harder than its limit.
+    if (sensor.collapsible_env >= 0) {
+      World::EnvGeom& e = w.env[static_cast<std::size_t>(sensor.collapsible_env)];
+      if (out.force.z() > w.materials[static_cast<std::size_t>(e.material)].collapse_force) e.collapsed = true;
+    }
     if (config_.force_noise > 0.0) {
       for (int i = 0; i < 3; ++i) out.force[i] += force_noise(w.rng);
     }

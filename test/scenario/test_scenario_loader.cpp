@@ -469,6 +469,8 @@ std::vector<BadCase> badCases() {
        {"materials.sponge.friction", ">= 0"}},
       {"friction NaN", withLine("  sponge:", sponge + "stiffness: 1.0e4, friction: .nan}"),
        {"materials.sponge.friction", "NaN"}},
+      {"collapse_force zero", withLine("  sponge:", sponge + "stiffness: 1.0e4, collapse_force: 0.0}"),
+       {"materials.sponge.collapse_force", "> 0"}},
       {"unknown material key", withLine("  sponge:", sponge + "stiffness: 1.0e4, stifness: 2.0}"),
        {"materials.sponge.stifness", "unknown key"}},
       {"material name with space", withLine("  sponge:", "  soft sponge: {label_id: 3, stiffness: 1.0e4}"),

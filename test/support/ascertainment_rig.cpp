@@ -4,6 +4,8 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cstdio>
+#include <cstdlib>
 #include <stdexcept>
 
 namespace safe_locomotion::walking_test {
@@ -63,6 +65,21 @@ scenario::Scenario pressScene(const std::string& material, ContactArea area, dou
   return scene;
 }
 
+scenario::Scenario blockScene(const std::string& material, const Eigen::Vector2d& centre, const Eigen::Vector2d& size,
+                              double* surface, double* k_true, bool flush, const std::string& world) {
+  scenario::Scenario scene = pressScene(material, ContactArea::kWhole, surface, k_true, world);
+  scenario::Object& b = scene.objects.front();
+  b.size.x() = size.x();
+  b.size.y() = size.y();
+  b.pose.translation().head<2>() = centre;
+  if (flush) {
+    b.pose.translation().z() = -0.5 * b.size.z();
+    if (surface) *surface = 0.0;
+  }
+  scene.name = "block_" + material;
+  return scene;
+}
+
 AscertainmentRig::AscertainmentRig(scenario::Scenario scene, const sc::AscertainmentConfig* config)
     : config_(config ? *config : loadShipped()), rig_(std::move(scene)) {
   const Outcome o = rig_.host().setBalancerParameters(config_.balancer);
@@ -88,6 +105,7 @@ AscertainmentRun AscertainmentRig::ascertain(Leg swing, const Eigen::Isometry3d&
   run.start = motion.start(request, start);
   if (!run.start.isOk()) return run;
   const Eigen::Vector3d swing_start = rig_.sim().linkPose(d.forceSensor(swing).sole_frame).translation();
+  const Eigen::Isometry3d support_start = rig_.sim().linkPose(d.forceSensor(otherLeg(swing)).sole_frame);
   const double wall0 = wallNow(), sim0 = rig_.sim().time();
   double press_wall = 0.0, press_sim = 0.0, off_wall = 0.0, off_sim = 0.0;
   double next = rig_.sim().time();
@@ -108,9 +126,22 @@ AscertainmentRun AscertainmentRig::ascertain(Leg swing, const Eigen::Isometry3d&
       in.zmp_offset = p.zmp_offset;
       in.zmp_valid = p.zmp_valid;
       const sc::MotionOutput& out = motion.update(in);
-      if (out.balancer_changed) host.balance(out.balancer);
-      if (out.stance_changed) host.stance(out.stance);
+      // This move's commands (due) and the next move's, which the host applies on its own clock.
+      if (out.stance_changed || out.balancer_changed)
+        host.schedule(out.command_time, out.stance_changed ? std::optional<sc::StanceTarget>(out.stance) : std::nullopt,
+                      out.balancer_changed ? std::optional<sc::BalancerCommand>(out.balancer) : std::nullopt);
+      if (out.has_next && schedule_ahead_)
+        host.schedule(out.next.time, out.next.has_stance ? std::optional<sc::StanceTarget>(out.next.stance) : std::nullopt,
+                      out.next.has_balancer ? std::optional<sc::BalancerCommand>(out.next.balancer) : std::nullopt);
       if (out.end_stance) host.endStance();
+      if (std::getenv("RIG_DEBUG") && (out.stance_changed || out.balancer_changed))
+        std::printf("support x %.4f y %.4f | t %.3f stage %d cmd_time %.3f stance %d (swing %d z %.4f) bal %d next %d @%.3f err '%s' mode %s\n",
+                    rig_.sim().linkPose(d.forceSensor(otherLeg(swing)).sole_frame).translation().x(),
+                    rig_.sim().linkPose(d.forceSensor(otherLeg(swing)).sole_frame).translation().y(), now,
+                    static_cast<int>(out.stage), out.command_time, out.stance_changed,
+                    out.stance.swing_leg ? static_cast<int>(*out.stance.swing_leg) : -1, out.stance.swing_sole.translation().z(),
+                    out.balancer_changed ? static_cast<int>(out.balancer.phase) : -1, out.has_next, out.next.time,
+                    host.scheduleError().c_str(), sc::toString(host.controller().mode()));
       if (out.stage == sc::AscertainmentStage::kStepOn && press_wall == 0.0) {
         press_wall = wallNow();
         press_sim = now;
@@ -123,6 +154,10 @@ AscertainmentRun AscertainmentRig::ascertain(Leg swing, const Eigen::Isometry3d&
     }
     rig_.sim().step();
     if (each_tick) each_tick();
+    {  // every F/T sample, as the node records each WrenchStamped with tf's sole height at its stamp
+      const sc::PressState& p = host.press();
+      motion.record({p.time, p.force, p.position, p.reference_force, p.zmp_offset, motion.stage()}, p.zmp_valid);
+    }
     // The support foot's measured CoP against its sole while the swing foot is up or pressing.
     const sc::ControllerOutput& out = host.controller().output();
     const sc::AscertainmentStage stage = motion.stage();
@@ -138,6 +173,9 @@ AscertainmentRun AscertainmentRig::ascertain(Leg swing, const Eigen::Isometry3d&
         run.min_support_margin = std::min(run.min_support_margin, -1.0);
       }
     }
+    if (rig_.sim().fallen() && !run.fallen && std::getenv("RIG_DEBUG"))
+      std::printf("fell at t %.3f in stage %s; press aborted %d (%s)\n", rig_.sim().time(), sc::toString(motion.stage()),
+                  host.press().aborted, host.press().abort.message.c_str());
     if (rig_.sim().fallen()) run.fallen = true;
     if (rig_.sim().time() - sim0 > 300.0) break;
   }
@@ -150,7 +188,22 @@ AscertainmentRun AscertainmentRig::ascertain(Leg swing, const Eigen::Isometry3d&
   run.outcome = motion.outcome();
   run.samples = motion.samples();
   run.fallen = run.fallen || rig_.sim().fallen();
-  run.end_sole_error = (rig_.sim().linkPose(d.forceSensor(swing).sole_frame).translation() - swing_start).norm();
+  {
+    const Eigen::Vector3d swing_end = rig_.sim().linkPose(d.forceSensor(swing).sole_frame).translation();
+    const Eigen::Vector3d support_end = rig_.sim().linkPose(d.forceSensor(otherLeg(swing)).sole_frame).translation();
+    run.end_sole_error = ((swing_end - support_end) - (swing_start - support_start.translation())).norm();
+    run.support_slip = (support_end - support_start.translation()).head<2>().norm();
+  }
+  if (std::getenv("RIG_DEBUG")) {
+    const Eigen::Isometry3d se = rig_.sim().linkPose(d.forceSensor(otherLeg(swing)).sole_frame);
+    std::printf("support start %.4f %.4f yaw %.4f end %.4f %.4f yaw %.4f\n", support_start.translation().x(),
+                support_start.translation().y(), yawOf(support_start), se.translation().x(), se.translation().y(), yawOf(se));
+    const Eigen::Vector3d e = rig_.sim().linkPose(d.forceSensor(swing).sole_frame).translation();
+    std::printf("swing start %.4f %.4f %.4f end %.4f %.4f %.4f; estimated start %.4f %.4f now %.4f %.4f\n", swing_start.x(),
+                swing_start.y(), swing_start.z(), e.x(), e.y(), e.z(), start.soles[index(swing)].translation().x(),
+                start.soles[index(swing)].translation().y(), host.estimate().sole[index(swing)].translation().x(),
+                host.estimate().sole[index(swing)].translation().y());
+  }
   return run;
 }
 

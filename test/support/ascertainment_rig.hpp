@@ -30,6 +30,13 @@ Eigen::Isometry3d pressTarget(double surface_height = 0.0);
 scenario::Scenario pressScene(const std::string& material, ContactArea area, double* surface, double* k_true,
                               const std::string& world = "config/worlds/table3_bench.yaml");
 
+/// A flat world with one block of `material` (as in `world`) of horizontal size `size` centred at
+/// `centre` [m]; `surface` and `k_true` as pressScene's. `flush`: its top is level with the floor (a
+/// slab let into it, which the feet may stand on from the start).
+scenario::Scenario blockScene(const std::string& material, const Eigen::Vector2d& centre, const Eigen::Vector2d& size,
+                              double* surface, double* k_true, bool flush = false,
+                              const std::string& world = "config/worlds/table3_bench.yaml");
+
 /// One ascertainment's record.
 struct AscertainmentRun {
   Outcome start;                              ///< the motion generator's answer to the request
@@ -42,7 +49,8 @@ struct AscertainmentRun {
   double check_sim_seconds{0.0};              ///< the same, simulated [s]
   double min_support_margin{1.0};             ///< support foot's measured CoP to its sole's edge, worst while pressing [m] (> 0 inside)
   double max_support_cop_offset{0.0};         ///< support foot's CoP from the support sole's origin, worst [m]
-  double end_sole_error{0.0};                 ///< swing sole's true end position from its true start [m]
+  double end_sole_error{0.0};                 ///< swing sole's true end position from its start, relative to the support sole [m]
+  double support_slip{0.0};                   ///< how far the support sole slid on the ground (truth) [m]
 };
 
 /// Simulator + host + motion generator.
@@ -56,6 +64,9 @@ class AscertainmentRig {
   sim::Simulator& sim() { return rig_.sim(); }
   sc::ControllerHost& host() { return rig_.host(); }
   const sc::AscertainmentConfig& config() const { return config_; }
+  /// Whether the next move's commands go to the host's schedule ahead of time (default; the node does
+  /// the same); false: each move is commanded when the generator's update sees it begin.
+  void setScheduleAhead(bool ahead) { schedule_ahead_ = ahead; }
 
   /// Settles to standing (WalkingRig::standUp).
   bool standUp() { return rig_.standUp(); }
@@ -68,6 +79,7 @@ class AscertainmentRig {
  private:
   sc::AscertainmentConfig config_;
   WalkingRig rig_;
+  bool schedule_ahead_{true};
 };
 
 }  // namespace safe_locomotion::walking_test

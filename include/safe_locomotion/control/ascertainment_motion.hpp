@@ -93,12 +93,26 @@ struct MotionInput {
   bool zmp_valid{false};
 };
 
-/// What to send this update.
+/// The commands of one move, to be applied by the robot at `time` (its own clock).
+struct MotionCommand {
+  double time{0.0};              ///< when the move begins [s]
+  bool has_stance{false};
+  StanceTarget stance;
+  bool has_balancer{false};
+  BalancerCommand balancer;
+};
+
+/// What to send this update. The moves have fixed durations, so each update also gives the next
+/// move's commands ahead of time: the robot side (ControllerHost's schedule) applies them on its own
+/// clock, and the motion does not depend on how late the generator's updates come.
 struct MotionOutput {
   bool stance_changed{false};    ///< send `stance`
   StanceTarget stance;
   bool balancer_changed{false};  ///< send `balancer`
   BalancerCommand balancer;
+  double command_time{0.0};      ///< when `stance` / `balancer` take effect (their move's start; may be past) [s]
+  bool has_next{false};          ///< the following move's commands, scheduled at next.time
+  MotionCommand next;
   bool end_stance{false};        ///< the motion is over: leave the stance mode
   AscertainmentStage stage{AscertainmentStage::kIdle};
   double progress{0.0};          ///< within the stage, 0..1
@@ -139,8 +153,12 @@ class AscertainmentMotion {
   /// unknown leg), kRobotNotReady (not standing, fallen), kUnreachableStep (target outside the step
   /// envelope around the support sole, named limit) or kBusy (a motion in progress).
   Outcome start(const AscertainmentRequest& request, const AscertainmentStart& robot);
-  /// One update (any rate; the stages run on `input.time`). Returns what to send.
+  /// One update (any rate; the stages run on `input.time`). Returns what to send. The time series is
+  /// recorded by record(); without record() calls, each update's input is recorded.
   const MotionOutput& update(const MotionInput& input);
+  /// Records one sensor sample (F/T rate, stamped with its own time; samples not newer than the last
+  /// one are dropped): the series of Eq. 5 and Fig. 4 then does not depend on the update rate.
+  void record(const AscertainmentSample& sample, bool zmp_valid);
   /// Cuts the motion short as an abort would (PREEMPTED): the sole retracts and returns.
   void cancel(double time);
 
@@ -194,6 +212,7 @@ class AscertainmentMotion {
   std::size_t cog_back_move_{0}; ///< last move of stage 7 (COG back)
   std::size_t retreat_move_{0};  ///< an abort's first move: retract to the approach height
   double max_zmp_{0.0};
+  bool external_record_{false};  ///< record() was called: update() does not record
   double max_reference_{0.0};
 };
 

@@ -18,6 +18,8 @@
 #include <functional>
 #include <memory>
 #include <optional>
+#include <string>
+#include <utility>
 #include <vector>
 
 namespace safe_locomotion::control {
@@ -113,6 +115,15 @@ class ControllerHost {
   /// foot; it acts from the next tick, beside the walking controller. kRobotNotReady / kInvalidArgument.
   Outcome balance(const BalancerCommand& command);
   const ForceBalancer& balancer() const { return *balancer_; }
+  /// Schedules a stance target and / or a balancer command for control time `time` [s] (the robot's
+  /// clock): applied at the first tick at or after it, in time order, so a motion generator that
+  /// sends its next move ahead of time is not delayed by its own update rate or latency. A new command
+  /// drops the queued ones of its kind at or after its time (it supersedes them); an abort of the
+  /// balancer, a fall or a reset drops the queue. A command due already is applied now and its answer
+  /// returned; a scheduled one returns OK and a refusal at its time shows in scheduleError().
+  Outcome schedule(double time, const std::optional<StanceTarget>& stance, const std::optional<BalancerCommand>& command);
+  /// Why the last scheduled command was refused when it came due ("" when it was not).
+  const std::string& scheduleError() const { return schedule_error_; }
   const PressState& press() const { return press_; }
   /// P_z of `leg` now: its sole from the encoders (no compliance of its own) hung on the estimated
   /// waist, above the ground under the other (support) sole [m]. What tf gives for the sole frame
@@ -174,8 +185,17 @@ class ControllerHost {
   Eigen::Isometry3d press_start_sole_{Eigen::Isometry3d::Identity()};  ///< commanded swing sole when the press began
   bool held_{false};          ///< stepping on stopped: the sole is held at hold_height_
   double hold_height_{0.0};   ///< [m]
-  bool retracting_{false};    ///< an abort: the sole goes back to press_start_sole_
+  bool retracting_{false};    ///< an abort: the sole holds, then goes back to press_start_sole_
+  double retract_at_{0.0};    ///< when the held sole starts back after an abort (0: not waiting) [s]
   std::vector<double> last_wrench_time_;
+  struct Scheduled {
+    double time{0.0};
+    std::optional<StanceTarget> stance;
+    std::optional<BalancerCommand> balancer;
+  };
+  std::deque<Scheduled> schedule_;  ///< by time
+  std::string schedule_error_;
+  void applySchedule();
 };
 
 }  // namespace safe_locomotion::control

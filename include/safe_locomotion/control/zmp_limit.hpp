@@ -9,7 +9,7 @@
 namespace safe_locomotion::control {
 
 /// Sole-frame x offset [m] within which a target counts as beside the support foot.
-constexpr double kDirectionDeadband = 0.05;
+constexpr double kDirectionDeadband = 0.10;
 
 /// Where the target foothold lies seen from the support sole (its own frame).
 enum class SteppingDirection { kForward, kBackward, kSideways };

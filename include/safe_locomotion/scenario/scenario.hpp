@@ -29,6 +29,7 @@ struct Material {
   double stiffness{1.0e6};     ///< true contact stiffness [N/m] (whole sole)
   double damping{1.0e3};       ///< contact damping [N s/m]
   double friction{0.8};        ///< Coulomb friction coefficient mu [-]
+  double collapse_force{0.0};  ///< 0: never gives way; else an object of it stops carrying (collapses) once a sole presses it with more [N]
   Appearance appearance;
 };
 
