@@ -29,7 +29,7 @@ balancer:
   update_rate: 50.0           # Eq. 2 updates per second [Hz]
   blend_time: 0.5             # f_ref is blended in over this after stepping on starts [s]
   max_force: 100.0            # f_ref^max (Eq. 3); stepping on stops when F_z reaches it [N]
-  contact_threshold: 10.0     # F_z^th of Eq. 5: contact above it [N]
+  contact_threshold: 20.0     # F_z^th of Eq. 5: contact above it [N]; below ~15 N the touch-down chatters
   force_only_reference: 150.0 # f_ref of the force_only method [N]
   stepping_tolerance: 0.002   # stepping on aborts when the actual amount departs from the reference by more [m]
   force_filter_time: 0.05     # the stop and collapse checks use F_z low-passed with this time constant [s]
@@ -54,5 +54,5 @@ estimator:
                               # front row on the stiff metal frame chatters at ~26 Hz with 5.3 N around its mean
   max_force_drift: 5.0        # largest |slope of F_z| x window length [N]
   max_position_drift: 0.0005  # largest |slope of P_z| x window length [m]
-  crossing_force_band: 5.0    # half width of the F_z band fitted at the F_th crossings [N], < F_th
+  crossing_force_band: 10.0   # half width of the F_z band fitted at the F_th crossings [N], < F_th
   min_delta_position: 0.0001  # dP_z at or below this is no displacement [m]

@@ -75,7 +75,7 @@ AscertainmentMotion::AscertainmentMotion(const MotionParameters& motion, const B
   if (std::string e = validate(balancer_); !e.empty()) throw std::invalid_argument(e);
   if (std::string e = robot::validate(envelope_); !e.empty()) throw std::invalid_argument("step envelope: " + e);
   estimator_.contact_threshold = balancer_.contact_threshold;
-  estimator_.crossing_force_band = std::min(estimator_.crossing_force_band, 0.5 * balancer_.contact_threshold);
+  estimator_.crossing_force_band = std::min(estimator_.crossing_force_band, 0.75 * balancer_.contact_threshold);
   if (std::string e = safety::validate(estimator_); !e.empty()) throw std::invalid_argument(e);
   if (std::string e = safety::validate(cost_); !e.empty()) throw std::invalid_argument(e);
 }

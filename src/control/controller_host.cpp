@@ -282,7 +282,7 @@ Outcome ControllerHost::schedule(double time, const std::optional<StanceTarget>&
 }
 
 void ControllerHost::applySchedule() {
-  if (fallen_ || press_.aborted) {
+  if (fallen_) {
     schedule_.clear();
     return;
   }
@@ -364,6 +364,7 @@ void ControllerHost::tickBalancer(const robot::RobotMeasurement& m) {
     // An abort: the sole holds where it is while f_ref (and the COG) go back over abort_time, then
     // it retracts to where the press began. Lifting a loaded sole at once would leave the COG over it.
     retracting_ = true;
+    schedule_.clear();  // what was planned before the abort no longer holds; the motion's retreat comes next
     StanceTarget t = *stance_target_;
     t.swing_sole = commanded.sole[swing];
     hold_height_ = t.swing_sole.translation().z();

@@ -19,6 +19,7 @@ void expectSafeEnd(const AscertainmentRun& run, const char* what) {
   EXPECT_FALSE(run.fallen) << what;
   EXPECT_GT(run.min_support_margin, 0.0) << what << ": the support foot's ZMP left its sole";
   EXPECT_LT(run.end_sole_error, 0.01) << what << ": the swing foot is not back at its start";
+  EXPECT_TRUE(run.ended_standing) << what << ": not standing in double support at the end";
 }
 
 TEST(AscertainmentSafety, CollapsingFootholdAborts) {

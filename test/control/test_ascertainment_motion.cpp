@@ -11,6 +11,7 @@
 
 #include <cmath>
 #include <functional>
+#include <tuple>
 
 namespace safe_locomotion::control {
 namespace {
@@ -279,6 +280,39 @@ TEST(AscertainmentMotion, SensorDropoutAborts) {
   });
   EXPECT_EQ(r.outcome.status.code, StatusCode::kSensorTimeout) << r.outcome.status.message;
   EXPECT_TRUE(r.outcome.aborted);
+}
+
+TEST(AscertainmentConfig, ShippedFileSaysTheDefaults) {
+  const AscertainmentConfig d;
+  const AscertainmentConfig c = shippedConfig();
+  EXPECT_EQ(c.method, d.method);
+  const MotionParameters &a = c.motion, &b = d.motion;
+  for (const auto& [x, y, name] : {std::tuple{a.cog_speed, b.cog_speed, "cog_speed"}, {a.swing_speed, b.swing_speed, "swing_speed"},
+                                   {a.lift_height, b.lift_height, "lift_height"}, {a.approach_height, b.approach_height, "approach_height"},
+                                   {a.settle_time, b.settle_time, "settle_time"}, {a.step_on_time, b.step_on_time, "step_on_time"},
+                                   {a.wait_time, b.wait_time, "wait_time"}, {a.check_time, b.check_time, "check_time"},
+                                   {a.step_off_time, b.step_off_time, "step_off_time"}, {a.stepping_amount, b.stepping_amount, "stepping_amount"},
+                                   {a.force_only_extra, b.force_only_extra, "force_only_extra"},
+                                   {a.envelope_tolerance, b.envelope_tolerance, "envelope_tolerance"}})
+    EXPECT_EQ(x, y) << name;
+  const BalancerParameters &p = c.balancer, &q = d.balancer;
+  for (const auto& [x, y, name] : {std::tuple{p.force.gain, q.force.gain, "gain"}, {p.force.update_rate, q.force.update_rate, "update_rate"},
+                                   {p.force.blend_time, q.force.blend_time, "blend_time"}, {p.force.max_force, q.force.max_force, "max_force"},
+                                   {p.contact_threshold, q.contact_threshold, "contact_threshold"},
+                                   {p.force_only_reference, q.force_only_reference, "force_only_reference"},
+                                   {p.stepping.tolerance, q.stepping.tolerance, "stepping_tolerance"},
+                                   {p.force_filter_time, q.force_filter_time, "force_filter_time"},
+                                   {p.collapse_ratio, q.collapse_ratio, "collapse_ratio"}, {p.collapse_min_peak, q.collapse_min_peak, "collapse_min_peak"},
+                                   {p.sensor_timeout, q.sensor_timeout, "sensor_timeout"}, {p.abort_time, q.abort_time, "abort_time"},
+                                   {p.mass, q.mass, "mass"}, {p.gravity, q.gravity, "gravity"},
+                                   {p.zmp.forward.limit, q.zmp.forward.limit, "forward.limit"},
+                                   {p.zmp.backward.rear_margin, q.zmp.backward.rear_margin, "backward.rear_margin"},
+                                   {p.zmp.sideways.front_margin, q.zmp.sideways.front_margin, "sideways.front_margin"},
+                                   {p.zmp.sideways.max_stride, q.zmp.sideways.max_stride, "sideways.max_stride"},
+                                   {c.estimator.max_force_std, d.estimator.max_force_std, "max_force_std"},
+                                   {c.estimator.crossing_force_band, d.estimator.crossing_force_band, "crossing_force_band"},
+                                   {c.estimator.max_position_drift, d.estimator.max_position_drift, "max_position_drift"}})
+    EXPECT_EQ(x, y) << name;
 }
 
 TEST(AscertainmentConfig, ShippedFileLoadsAndBadFilesAreRejected) {

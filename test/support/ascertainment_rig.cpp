@@ -185,6 +185,8 @@ AscertainmentRun AscertainmentRig::ascertain(Leg swing, const Eigen::Isometry3d&
     run.check_wall_seconds = off_wall - press_wall;
     run.check_sim_seconds = off_sim - press_sim;
   }
+  rig_.sim().run(0.05);  // the endStance of the last update takes effect
+  run.ended_standing = host.controller().mode() == sc::ControllerMode::kStanding && !rig_.sim().fallen();
   run.outcome = motion.outcome();
   run.samples = motion.samples();
   run.fallen = run.fallen || rig_.sim().fallen();

@@ -50,6 +50,7 @@ struct AscertainmentRun {
   double min_support_margin{1.0};             ///< support foot's measured CoP to its sole's edge, worst while pressing [m] (> 0 inside)
   double max_support_cop_offset{0.0};         ///< support foot's CoP from the support sole's origin, worst [m]
   double end_sole_error{0.0};                 ///< swing sole's true end position from its start, relative to the support sole [m]
+  bool ended_standing{false};                 ///< the controller is back in standing (both feet down, COG between them)
   double support_slip{0.0};                   ///< how far the support sole slid on the ground (truth) [m]
 };
 

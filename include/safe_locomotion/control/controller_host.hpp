@@ -119,7 +119,7 @@ class ControllerHost {
   /// clock): applied at the first tick at or after it, in time order, so a motion generator that
   /// sends its next move ahead of time is not delayed by its own update rate or latency. A new command
   /// drops the queued ones of its kind at or after its time (it supersedes them); an abort of the
-  /// balancer, a fall or a reset drops the queue. A command due already is applied now and its answer
+  /// balancer drops what was queued before it, a fall or a reset everything. A command due already is applied now and its answer
   /// returned; a scheduled one returns OK and a refusal at its time shows in scheduleError().
   Outcome schedule(double time, const std::optional<StanceTarget>& stance, const std::optional<BalancerCommand>& command);
   /// Why the last scheduled command was refused when it came due ("" when it was not).

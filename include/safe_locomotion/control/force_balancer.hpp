@@ -45,7 +45,7 @@ struct BalancerParameters {
   ReferenceForceParameters force;     ///< Eq. 2; force.max_force is f_ref^max of Eq. 3
   ZmpLimitParameters zmp;             ///< Eq. 3-4 per stepping direction
   SteppingGuardParameters stepping;   ///< reference stepping amount and tolerance
-  double contact_threshold{10.0};     ///< F_th [N], > 0
+  double contact_threshold{20.0};     ///< F_th [N], > 0
   double force_only_reference{150.0}; ///< f_ref of the force-only method [N], > 0
   double force_filter_time{0.05};     ///< the stop and collapse checks use F_z low-passed with this time constant [s], >= 0
   double collapse_ratio{0.5};         ///< the foothold gave way when F_z falls below this share of its peak [-], in (0, 1)
