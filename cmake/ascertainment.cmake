@@ -11,3 +11,9 @@ if(CATKIN_ENABLE_TESTING)
     target_link_libraries(test_${name} ${PROJECT_NAME}_ascertainment_support)
   endforeach()
 endif()
+
+# Benchmark (plain executable; run from the package root of a Release build): wall and simulated
+# time of one ascertainment and its k error, paper and fast profiles.
+add_executable(ascertainment_bench bench/ascertainment_bench.cpp)
+target_link_libraries(ascertainment_bench ${PROJECT_NAME}_ascertainment_support)
+install(TARGETS ascertainment_bench RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
