@@ -41,7 +41,10 @@ catkin_python_setup()
 # ---- interfaces (msg/ srv/ action/) ----
 add_message_files(FILES
   AscertainmentResult.msg
+  AscertainmentSample.msg
   AscertainmentTrial.msg
+  BalancerCommand.msg
+  BalancerState.msg
   Footstep.msg
   FootstepArray.msg
   MaterialCost.msg
@@ -117,6 +120,7 @@ include(cmake/nodes_safety_cost_db.cmake)
 include(cmake/nodes_chidori_sim.cmake)
 include(cmake/nodes_footstep_planner.cmake)
 include(cmake/nodes_material_segmentation.cmake)
+include(cmake/nodes_foothold_ascertainment.cmake)
 
 install(DIRECTORY include/${PROJECT_NAME}/
   DESTINATION ${CATKIN_PACKAGE_INCLUDE_DESTINATION}

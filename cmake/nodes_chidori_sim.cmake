@@ -1,5 +1,6 @@
 # chidori_sim: ROS driver of the ODE simulation (wrapper class and node main).
 add_library(${PROJECT_NAME}_sim_ros
+  src/ros/balancer_ros.cpp
   src/ros/chidori_sim_ros.cpp
   src/ros/controller_host_ros.cpp
 )

@@ -267,6 +267,11 @@ void AscertainmentMotion::cancel(double time) {
   abortMotion(time, {StatusCode::kPreempted, "cancelled"});
 }
 
+void AscertainmentMotion::abort(double time, const Outcome& why) {
+  if (!active()) return;
+  abortMotion(time, why.isOk() ? Outcome{StatusCode::kInternalError, "aborted"} : why);
+}
+
 void AscertainmentMotion::finish(double time) {
   if (stage_ != AscertainmentStage::kIdle && stage_ != AscertainmentStage::kDone)
     stage_end_[static_cast<std::size_t>(stage_)] = time;

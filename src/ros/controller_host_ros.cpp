@@ -62,6 +62,7 @@ ControllerHostRos::ControllerHostRos(ros::NodeHandle nh, ros::NodeHandle private
   server_->registerGoalCallback([this] { onGoal(); });
   server_->registerPreemptCallback([this] { onPreempt(); });
   server_->start();
+  balancer_ = std::make_unique<BalancerRos>(nh_, *host_, odom_frame_, control_period);  // foothold ascertainment
   configured_ = true;
 }
 
@@ -139,6 +140,7 @@ void ControllerHostRos::onPreempt() {
 
 void ControllerHostRos::afterTick() {
   ++ticks_;
+  if (balancer_) balancer_->afterTick();
   while (std::optional<control::WalkOutcome> o = host_->takeOutcome()) {
     // Outcomes of goals replaced in the action server have been answered by it already.
     if (o->goal == goal_) answer(o->status.code, o->status.message, o->steps_completed, o->soles);

@@ -54,6 +54,20 @@ TEST(AscertainmentSafety, ForceSensorDropoutAborts) {
   expectSafeEnd(run, "F/T dropout");
 }
 
+// The motion generator's own abort (the node sees the F/T stream stop, or the goal is cancelled)
+// while the sole carries load: the balancer releases, the sole holds, then retracts.
+TEST(AscertainmentSafety, GeneratorAbortWhilePressingIsSafe) {
+  for (double after : {2.5, 7.0}) {  // stepping on, waiting
+    double surface = 0.0, k = 0.0;
+    AscertainmentRig rig(pressScene("board", ContactArea::kWhole, &surface, &k));
+    ASSERT_TRUE(rig.standUp());
+    rig.abortAfterStepOn(after, {StatusCode::kSensorTimeout, "no F/T sample"});
+    const AscertainmentRun run = rig.ascertain(Leg::kRight, pressTarget(surface), sc::BalanceMethod::kPositionAndForce);
+    EXPECT_EQ(run.outcome.status.code, StatusCode::kSensorTimeout) << run.outcome.status.message;
+    expectSafeEnd(run, after < 5.0 ? "abort while stepping on" : "abort while waiting");
+  }
+}
+
 TEST(AscertainmentSafety, UnreachableTargetAndNotStandingAreRefused) {
   double surface = 0.0, k = 0.0;
   AscertainmentRig rig(pressScene("board", ContactArea::kWhole, &surface, &k));

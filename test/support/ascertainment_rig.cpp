@@ -125,6 +125,10 @@ AscertainmentRun AscertainmentRig::ascertain(Leg swing, const Eigen::Isometry3d&
       in.reference_force = p.reference_force;
       in.zmp_offset = p.zmp_offset;
       in.zmp_valid = p.zmp_valid;
+      if (abort_after_ >= 0.0 && press_sim > 0.0 && now >= press_sim + abort_after_) {
+        motion.abort(now, abort_why_);
+        abort_after_ = -1.0;
+      }
       const sc::MotionOutput& out = motion.update(in);
       // This move's commands (due) and the next move's, which the host applies on its own clock.
       if (out.stance_changed || out.balancer_changed)

@@ -76,11 +76,19 @@ class AscertainmentRig {
   /// `each_tick` (optional) runs every physics step (fault injection).
   AscertainmentRun ascertain(Leg swing, const Eigen::Isometry3d& target, sc::BalanceMethod method,
                              double update_period = 0.01, const std::function<void()>& each_tick = {});
+  /// The motion generator aborts with `why` (as the node does on stale F/T) this long after stepping
+  /// on began [s]; negative: never. For the next ascertain() only.
+  void abortAfterStepOn(double seconds, Outcome why) {
+    abort_after_ = seconds;
+    abort_why_ = std::move(why);
+  }
 
  private:
   sc::AscertainmentConfig config_;
   WalkingRig rig_;
   bool schedule_ahead_{true};
+  double abort_after_{-1.0};
+  Outcome abort_why_;
 };
 
 }  // namespace safe_locomotion::walking_test

@@ -161,6 +161,9 @@ class AscertainmentMotion {
   void record(const AscertainmentSample& sample, bool zmp_valid);
   /// Cuts the motion short as an abort would (PREEMPTED): the sole retracts and returns.
   void cancel(double time);
+  /// Aborts with `why` (e.g. SENSOR_TIMEOUT seen by the caller): the sole holds while the COG goes back,
+  /// retracts and returns; the outcome is `why`.
+  void abort(double time, const Outcome& why);
 
   bool active() const { return stage_ != AscertainmentStage::kIdle && stage_ != AscertainmentStage::kDone; }
   bool done() const { return stage_ == AscertainmentStage::kDone; }

@@ -7,6 +7,7 @@
 #pragma once
 
 #include "safe_locomotion/control/controller_host.hpp"
+#include "safe_locomotion/ros/balancer_ros.hpp"
 
 #include <actionlib/server/simple_action_server.h>
 #include <ros/ros.h>
@@ -66,6 +67,7 @@ class ControllerHostRos {
   tf2_ros::TransformBroadcaster tf_broadcaster_;
   ros::Subscriber stance_sub_;
   ros::Publisher zmp_pub_, polygon_pub_;
+  std::unique_ptr<BalancerRos> balancer_;  ///< the ascertainment balancer's topics
 };
 
 }  // namespace safe_locomotion

@@ -1,0 +1,116 @@
+#!/usr/bin/env python3
+"""rostest: foothold_ascertainment presses the simulated robot's right sole on a board block through
+the driver's topics, returns Table III's board stiffness within 25 % and stores it through
+safety_cost_db's record_trial; the action gives feedback at >= 10 Hz (simulated time); a target out
+of reach is refused before the robot moves; the robot never falls."""
+import math
+import threading
+import unittest
+
+import actionlib
+import rospy
+import rostest
+from geometry_msgs.msg import Pose
+from std_msgs.msg import Bool
+
+from safe_locomotion.msg import (AscertainFootholdAction, AscertainFootholdGoal, AscertainmentSample, Footstep,
+                                 Status)
+from safe_locomotion.srv import AscertainFoothold, AscertainFootholdRequest, GetMaterialCost
+
+BOARD_K = 1.41e4  # Table III, whole contact [N/m]
+
+
+def target(x, y, z, material='board'):
+    step = Footstep()
+    step.leg = Footstep.RIGHT
+    step.pose = Pose()
+    step.pose.position.x, step.pose.position.y, step.pose.position.z = x, y, z
+    step.pose.orientation.w = 1.0
+    step.material = material
+    return step
+
+
+class FootholdAscertainmentTest(unittest.TestCase):
+    @classmethod
+    def setUpClass(cls):
+        rospy.init_node('test_foothold_ascertainment')
+        cls.fallen = False
+        cls.samples = 0
+        rospy.Subscriber('/chidori_sim/fallen', Bool, cls._fallen)
+        rospy.Subscriber('/foothold_ascertainment/time_series', AscertainmentSample, cls._sample)
+        rospy.wait_for_service('/foothold_ascertainment/ascertain_foothold', timeout=60.0)
+        cls.ascertain = rospy.ServiceProxy('/foothold_ascertainment/ascertain_foothold', AscertainFoothold)
+        cls.get_cost = rospy.ServiceProxy('/safety_cost_db/get', GetMaterialCost)
+        # Let the robot stand (the controller starts 0.2 s in and settles).
+        rospy.sleep(3.0)
+
+    @classmethod
+    def _fallen(cls, message):
+        cls.fallen = cls.fallen or message.data
+
+    @classmethod
+    def _sample(cls, message):
+        cls.samples += 1
+
+    def call(self, step, record):
+        request = AscertainFootholdRequest()
+        request.header.frame_id = 'odom'
+        request.target = step
+        request.record = record
+        for _ in range(20):  # the robot may still be settling: ROBOT_NOT_READY until it stands
+            response = self.ascertain(request)
+            if response.status.code != Status.ROBOT_NOT_READY:
+                return response
+            rospy.sleep(1.0)
+        return response
+
+    def test_1_unreachable_target_is_refused(self):
+        response = self.call(target(0.8, -0.1, 0.03), False)
+        self.assertEqual(response.status.code, Status.UNREACHABLE_STEP, response.status.message)
+
+    def test_2_service_measures_and_records_the_board(self):
+        response = self.call(target(0.28, -0.1, 0.03), True)
+        self.assertEqual(response.status.code, Status.OK, response.status.message)
+        k = response.result.trial.stiffness
+        self.assertLess(abs(k / BOARD_K - 1.0), 0.25, 'k = %g N/m' % k)
+        self.assertTrue(response.result.recorded)
+        self.assertGreater(response.result.trial.id, 0)
+        self.assertEqual(len(response.result.stage_durations), 7)
+        self.assertAlmostEqual(response.result.stage_durations[4], 5.0, delta=0.05)  # the check window
+        cost = self.get_cost(label='board')
+        self.assertEqual(cost.status.code, Status.OK)
+        self.assertTrue(cost.material.known)
+        self.assertAlmostEqual(cost.material.safety_cost, -5.0 * math.log(k / 4.5e4), delta=0.05)
+        self.assertGreater(self.samples, 1000, 'the time series was published')
+        self.assertFalse(self.fallen)
+
+    def test_3_action_gives_feedback_at_10_hz(self):
+        client = actionlib.SimpleActionClient('/foothold_ascertainment/ascertain_foothold', AscertainFootholdAction)
+        self.assertTrue(client.wait_for_server(rospy.Duration(30.0)))
+        stamps = []
+        stages = set()
+        lock = threading.Lock()
+
+        def feedback(message):
+            with lock:
+                stamps.append(rospy.Time.now().to_sec())
+                stages.add(message.stage)
+
+        goal = AscertainFootholdGoal()
+        goal.header.frame_id = 'odom'
+        goal.target = target(0.28, -0.1, 0.03)
+        goal.record = False
+        client.send_goal(goal, feedback_cb=feedback)
+        self.assertTrue(client.wait_for_result(rospy.Duration(200.0)))
+        result = client.get_result()
+        self.assertEqual(result.status.code, Status.OK, result.status.message)
+        self.assertFalse(result.result.recorded)
+        with lock:
+            self.assertEqual(stages, set(range(1, 8)))
+            duration = stamps[-1] - stamps[0]
+            self.assertGreater(len(stamps) / duration, 9.5, '%d feedback messages in %.1f s' % (len(stamps), duration))
+        self.assertFalse(self.fallen)
+
+
+if __name__ == '__main__':
+    rostest.rosrun('safe_locomotion', 'foothold_ascertainment', FootholdAscertainmentTest)
