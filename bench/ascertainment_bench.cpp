@@ -9,6 +9,9 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
+#include <string>
+#include <vector>
 
 namespace sc = safe_locomotion::control;
 namespace wt = safe_locomotion::walking_test;
@@ -44,7 +47,50 @@ Figures measure(const sc::AscertainmentConfig& config, const char* material) {
 
 }  // namespace
 
-int main() {
+// --repeat N: N trials per material (whole contact, shipped configuration), each with its own
+// simulator noise seed; prints k per trial and the spread, 1.4826 MAD, per material. Exit 0 when
+// every trial succeeded and every spread is <= 2 % of the median.
+int repeat(int n) {
+  sc::AscertainmentConfig config;
+  sc::loadAscertainmentConfig(wt::kAscertainmentConfig, config);
+  bool ok = true;
+  for (const char* material : {"metal_frame", "board", "sponge"}) {
+    std::vector<double> k;
+    for (int seed = 1; seed <= n; ++seed) {
+      setenv("WALKING_TEST_SEED", std::to_string(seed).c_str(), 1);
+      double surface = 0.0, k_true = 0.0;
+      wt::AscertainmentRig rig(wt::pressScene(material, wt::ContactArea::kWhole, &surface, &k_true), &config);
+      if (!rig.standUp()) {
+        std::printf("%s seed %d: did not stand\n", material, seed);
+        ok = false;
+        continue;
+      }
+      const wt::AscertainmentRun r = rig.ascertain(safe_locomotion::Leg::kRight, wt::pressTarget(surface), config.method);
+      if (!r.outcome.status.isOk() || r.fallen) {
+        std::printf("%s seed %d: %s%s\n", material, seed, r.outcome.status.message.c_str(), r.fallen ? " (fell)" : "");
+        ok = false;
+        continue;
+      }
+      k.push_back(r.outcome.estimate.stiffness);
+      std::printf("%s seed %d: k %.5g N/m\n", material, seed, k.back());
+    }
+    if (k.empty()) continue;
+    std::vector<double> sorted = k;
+    std::sort(sorted.begin(), sorted.end());
+    const double median = sorted[sorted.size() / 2];
+    std::vector<double> deviation;
+    for (double v : k) deviation.push_back(std::abs(v - median));
+    std::sort(deviation.begin(), deviation.end());
+    const double spread = 1.4826 * deviation[deviation.size() / 2];
+    std::printf("repeat %s: %zu/%d ok, median k %.5g N/m, spread (1.4826 MAD) %.3g N/m = %.2f %%, range %.5g-%.5g\n", material,
+                k.size(), n, median, spread, 100.0 * spread / median, sorted.front(), sorted.back());
+    ok = ok && static_cast<int>(k.size()) == n && spread <= 0.02 * median;
+  }
+  return ok ? 0 : 1;
+}
+
+int main(int argc, char** argv) {
+  if (argc >= 2 && std::string(argv[1]) == "--repeat") return repeat(argc >= 3 ? std::atoi(argv[2]) : 20);
   sc::AscertainmentConfig paper;
   sc::loadAscertainmentConfig(wt::kAscertainmentConfig, paper);
   sc::AscertainmentConfig fast = paper;

@@ -9,7 +9,7 @@ right_wrench_topic: rfsensor
 record_service: safety_cost_db/record_trial   # RecordTrial service of the safety-cost database
 update_rate: 100.0                # motion generator updates per second of ROS time [Hz], in [10, 2000]
 feedback_rate: 10.0               # action feedback per second of ROS time [Hz], in [10, 1000]
-wrench_timeout: 1.0               # a foot's F/T stream older than this (ROS time) is stale: refuse to start, abort [s]; the
-                                  # controller host catches a dropout within its own sensor_timeout
+wrench_timeout: 1.0               # a foot's F/T stream older than this (ROS time) is stale: a goal is refused [s]; during
+                                  # the motion the controller host aborts on a dropout (balancer sensor_timeout)
 record_timeout: 5.0               # wait this long for record_service [s]
 loaded_force: 50.0                # both feet above this F_z for 0.5 s: standing in double support [N]

@@ -206,7 +206,7 @@ bool FootholdAscertainmentRos::start(const AscertainFootholdGoal& goal, Ascertai
   job_->goal = goal;
   job_->goal.target.pose = tf2::toMsg(request.target);
   job_->goal.header.frame_id = odom_frame_;
-  last_feedback_ = now - ros::Duration(1.0);
+  last_feedback_ = ros::Time(std::max(0.0, now.toSec() - 1.0));
   ROS_INFO_NAMED("foothold_ascertainment", "ascertaining '%s' with the %s leg (%s)", goal.target.material.c_str(),
                  swing_ == Leg::kLeft ? "left" : "right", control::toString(request.method));
   return true;
@@ -283,9 +283,9 @@ void FootholdAscertainmentRos::onTimer(const ros::TimerEvent&) {
       series_pub_.publish(out);
       wrenches_[leg].pop_front();
     }
-    if ((now - last_wrench_[leg]).toSec() > wrench_timeout_)
-      motion_->abort(now.toSec(), {StatusCode::kSensorTimeout, "no F/T sample of the pressing foot for " +
-                                                                    std::to_string((now - last_wrench_[leg]).toSec()) + " s"});
+    // A stopped F/T stream during the motion is the controller host's abort (within its sensor_timeout
+    // of the robot's clock): this node's own view of the stream lags by its callback queue, more so
+    // when the machine is loaded, so it only checks the streams before it starts.
     control::MotionInput in;
     in.time = now.toSec();
     in.force = last_force_[leg];

@@ -15,7 +15,7 @@ from std_msgs.msg import Bool
 
 from safe_locomotion.msg import (AscertainFootholdAction, AscertainFootholdGoal, AscertainmentSample, Footstep,
                                  Status)
-from safe_locomotion.srv import AscertainFoothold, AscertainFootholdRequest, GetMaterialCost
+from safe_locomotion.srv import AscertainFoothold, AscertainFootholdRequest, GetMaterialCost, ResetDatabase
 
 BOARD_K = 1.41e4  # Table III, whole contact [N/m]
 
@@ -41,6 +41,8 @@ class FootholdAscertainmentTest(unittest.TestCase):
         rospy.wait_for_service('/foothold_ascertainment/ascertain_foothold', timeout=60.0)
         cls.ascertain = rospy.ServiceProxy('/foothold_ascertainment/ascertain_foothold', AscertainFoothold)
         cls.get_cost = rospy.ServiceProxy('/safety_cost_db/get', GetMaterialCost)
+        rospy.wait_for_service('/safety_cost_db/reset', timeout=60.0)
+        rospy.ServiceProxy('/safety_cost_db/reset', ResetDatabase)(confirm=True, label='')  # a database of this run only
         # Let the robot stand (the controller starts 0.2 s in and settles).
         rospy.sleep(3.0)
 
@@ -80,7 +82,8 @@ class FootholdAscertainmentTest(unittest.TestCase):
         cost = self.get_cost(label='board')
         self.assertEqual(cost.status.code, Status.OK)
         self.assertTrue(cost.material.known)
-        self.assertAlmostEqual(cost.material.safety_cost, -5.0 * math.log(k / 4.5e4), delta=0.05)
+        self.assertAlmostEqual(response.result.trial.safety_cost, -5.0 * math.log(k / 4.5e4), delta=0.01)
+        self.assertAlmostEqual(cost.material.safety_cost, response.result.trial.safety_cost, delta=0.01)
         self.assertGreater(self.samples, 1000, 'the time series was published')
         self.assertFalse(self.fallen)
 
