@@ -10,7 +10,7 @@ if(CATKIN_ENABLE_TESTING)
   add_rostest(test/ros/foothold_ascertainment.test DEPENDENCIES foothold_ascertainment chidori_sim safety_cost_db)
 endif()
 
-install(TARGETS ${PROJECT_NAME}_ascertainment_ros foothold_ascertainment
+install(TARGETS foothold_ascertainment ${PROJECT_NAME}_ascertainment_ros
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION}
