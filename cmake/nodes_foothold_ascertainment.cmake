@@ -15,3 +15,7 @@ install(TARGETS foothold_ascertainment ${PROJECT_NAME}_ascertainment_ros
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION}
 )
+
+catkin_install_python(PROGRAMS scripts/plot_ascertainment
+  DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION}
+)
