@@ -73,7 +73,7 @@ add_action_files(FILES
   PlanFootsteps.action
 )
 generate_messages(DEPENDENCIES actionlib_msgs geometry_msgs std_msgs)
-generate_dynamic_reconfigure_options(cfg/FootstepPlanner.cfg)
+generate_dynamic_reconfigure_options(cfg/FootholdAscertainment.cfg cfg/FootstepPlanner.cfg)
 
 catkin_package(
   INCLUDE_DIRS include

@@ -8,6 +8,8 @@ left_wrench_topic: lfsensor       # geometry_msgs/WrenchStamped of each foot's F
 right_wrench_topic: rfsensor
 record_service: safety_cost_db/record_trial   # RecordTrial service of the safety-cost database
 update_rate: 100.0                # motion generator updates per second of ROS time [Hz], in [10, 2000]
+record_rate: 200.0                # F/T samples recorded (and published on ~time_series) per second of ROS time [Hz],
+                                  # in [50, 10000]; each needs a tf lookup of the sole
 feedback_rate: 10.0               # action feedback per second of ROS time [Hz], in [10, 1000]
 wrench_timeout: 1.0               # a foot's F/T stream older than this (ROS time) is stale: a goal is refused [s]; during
                                   # the motion the controller host aborts on a dropout (balancer sensor_timeout)

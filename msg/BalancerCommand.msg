@@ -16,3 +16,16 @@ uint8 FORCE_ONLY=2                      # method 2: reference force command
 uint8 method
 float64 reference_force                 # FORCE_ONLY's f_ref [N]; 0 = the balancer's force_only_reference
 float64 release_time                    # RELEASE: f_ref to 0 over this [s], in [0, 60]
+# PRESS only: the balancer's parameters for this press (the generator's configuration, validated by
+# the host, Eq. 4 included; refused as a whole when invalid). Arrays: forward, backward, sideways.
+bool has_parameters
+float64 gain                            # K of Eq. 2 per update [-]
+float64 update_rate                     # Eq. 2 updates per second [Hz]
+float64 max_force                       # f_ref^max (Eq. 3); stepping on stops there [N]
+float64 contact_threshold               # F_th [N]
+float64 stepping_amount                 # reference stepping amount of the guard [m]
+float64 stepping_tolerance              # [m]
+float64[3] zmp_limit                    # x_Z^lim (Eq. 4) [m]
+float64[3] front_margin                 # x_f^mgn [m]
+float64[3] rear_margin                  # x_r^mgn [m]
+float64[3] max_stride                   # x_s^max (Eq. 3) [m]

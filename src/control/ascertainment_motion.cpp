@@ -118,6 +118,7 @@ Outcome AscertainmentMotion::start(const AscertainmentRequest& request, const As
   stage_end_.fill(0.0);
   time_ = robot.time;
   pending_ = MotionOutput{};
+  ahead_ = kEnd;
   enter(0, robot.time);
   return Outcome::ok("started");
 }
@@ -173,6 +174,7 @@ void AscertainmentMotion::plan() {
   moves_[i].has_balancer = true;
   moves_[i].balancer.phase = BalancerPhase::kPress;
   moves_[i].balancer.method = request_.method;
+  moves_[i].balancer.parameters = balancer_;  // the host presses with this configuration
   // 4, 5: wait, check (the sole holds; the balancer keeps acting).
   i = add(AscertainmentStage::kWait, {}, motion_.wait_time);
   moves_[i].send_stance = false;
@@ -238,7 +240,9 @@ void AscertainmentMotion::enter(std::size_t index, double time) {
   pending_.command_time = time;
   // The next move ahead of time, for the robot's schedule.
   pending_.has_next = false;
+  ahead_ = kEnd;
   if (m.next < moves_.size()) {
+    ahead_ = m.next;
     const Move& n = moves_[m.next];
     pending_.has_next = n.send_stance || n.has_balancer;
     pending_.next.time = time + m.duration;
@@ -251,6 +255,7 @@ void AscertainmentMotion::enter(std::size_t index, double time) {
 
 void AscertainmentMotion::abortMotion(double time, const Outcome& why) {
   if (aborting_) return;
+  ahead_ = kEnd;  // what was sent ahead no longer holds
   aborting_ = true;
   abort_reason_ = why;
   if (stage_ == AscertainmentStage::kShiftToSupport) {
@@ -328,8 +333,14 @@ const MotionOutput& AscertainmentMotion::update(const MotionInput& in) {
         external_record_ = false;
       }
       // Advance (several moves may end within one update when updates come seldom).
-      while (active() && in.time >= move_start_ + moves_[move_].duration)
-        enter(moves_[move_].next, move_start_ + moves_[move_].duration);
+      // One move per update, never skipped: a move whose commands went out ahead of time began on
+      // schedule (the robot applied them on its clock); one the robot hears of only now begins now,
+      // and the rest of the motion shifts (a late generator makes the motion slower, never shorter).
+      if (active() && in.time >= move_start_ + moves_[move_].duration) {
+        const std::size_t next = moves_[move_].next;
+        const double scheduled = move_start_ + moves_[move_].duration;
+        enter(next, next == ahead_ ? scheduled : std::max(scheduled, in.time));
+      }
     }
   }
   output_ = pending_;

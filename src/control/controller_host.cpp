@@ -243,6 +243,10 @@ Outcome ControllerHost::balance(const BalancerCommand& command) {
     if (controller_->mode() != ControllerMode::kStance || !stance_target_ || !stance_target_->swing_leg)
       return {StatusCode::kRobotNotReady, "a press needs the stance mode with a lifted swing foot"};
   }
+  if (command.phase == BalancerPhase::kPress && command.parameters && balancer_->current().phase == BalancerPhase::kIdle &&
+      !balancer_->output().aborted) {
+    if (const Outcome o = setBalancerParameters(*command.parameters); !o.isOk()) return o;
+  }
   const std::string error = balancer_->command(command, last_time_);
   if (!error.empty()) return {StatusCode::kInvalidArgument, error};
   if (command.phase == BalancerPhase::kPress && stance_target_ && stance_target_->swing_leg &&

@@ -72,6 +72,23 @@ void BalancerRos::onCommand(const BalancerCommand::ConstPtr& message) {
     c.method = static_cast<control::BalanceMethod>(message->method);
     c.reference_force = message->reference_force;
     c.release_time = message->release_time;
+    if (message->has_parameters) {
+      control::BalancerParameters p = host_.balancer().parameters();
+      p.force.gain = message->gain;
+      p.force.update_rate = message->update_rate;
+      p.force.max_force = message->max_force;
+      p.contact_threshold = message->contact_threshold;
+      p.stepping.reference_amount = message->stepping_amount;
+      p.stepping.tolerance = message->stepping_tolerance;
+      control::ZmpMargins* margins[3] = {&p.zmp.forward, &p.zmp.backward, &p.zmp.sideways};
+      for (std::size_t i = 0; i < 3; ++i) {
+        margins[i]->limit = message->zmp_limit[i];
+        margins[i]->front_margin = message->front_margin[i];
+        margins[i]->rear_margin = message->rear_margin[i];
+        margins[i]->max_stride = message->max_stride[i];
+      }
+      c.parameters = p;
+    }
     command = c;
   }
   const double when = message->header.stamp.isZero() ? -std::numeric_limits<double>::infinity() : message->header.stamp.toSec();

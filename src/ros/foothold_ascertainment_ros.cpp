@@ -50,14 +50,15 @@ FootholdAscertainmentRos::FootholdAscertainmentRos(ros::NodeHandle private_nh) :
   private_nh_.param<std::string>("record_service", record_service_, "safety_cost_db/record_trial");
   private_nh_.param("update_rate", update_rate_, 100.0);
   private_nh_.param("feedback_rate", feedback_rate_, 10.0);
+  private_nh_.param("record_rate", record_rate_, 200.0);
   private_nh_.param("wrench_timeout", wrench_timeout_, 1.0);
   private_nh_.param("record_timeout", record_timeout_, 5.0);
   private_nh_.param("loaded_force", loaded_force_, 50.0);
   const auto bad = [](double v, double lo, double hi) { return !std::isfinite(v) || v < lo || v > hi; };
-  if (bad(update_rate_, 10.0, 2000.0) || bad(feedback_rate_, 10.0, 1000.0) || bad(wrench_timeout_, 0.01, 10.0) ||
+  if (bad(update_rate_, 10.0, 2000.0) || bad(feedback_rate_, 10.0, 1000.0) || bad(record_rate_, 50.0, 10000.0) || bad(wrench_timeout_, 0.01, 10.0) ||
       bad(record_timeout_, 0.1, 60.0) || bad(loaded_force_, 1.0, 1000.0)) {
     ROS_ERROR_NAMED("foothold_ascertainment",
-                    "parameters out of range: update_rate [10, 2000] Hz, feedback_rate [10, 1000] Hz, wrench_timeout "
+                    "parameters out of range: update_rate [10, 2000] Hz, feedback_rate [10, 1000] Hz, record_rate [50, 10000] Hz, wrench_timeout "
                     "[0.01, 10] s, record_timeout [0.1, 60] s, loaded_force [1, 1000] N");
     return;
   }
@@ -83,6 +84,12 @@ FootholdAscertainmentRos::FootholdAscertainmentRos(ros::NodeHandle private_nh) :
   server_->registerPreemptCallback([this] { onPreempt(); });
   server_->start();
   timer_ = nh_.createTimer(ros::Duration(1.0 / update_rate_), &FootholdAscertainmentRos::onTimer, this);
+  // dynamic_reconfigure starts from the loaded configuration, not from the .cfg defaults.
+  reconfigure_ = std::make_unique<dynamic_reconfigure::Server<FootholdAscertainmentConfig>>(reconfigure_mutex_, private_nh_);
+  FootholdAscertainmentConfig tunables = FootholdAscertainmentConfig::__getDefault__();
+  copyTunables(config_, &tunables);
+  reconfigure_->updateConfig(tunables);
+  reconfigure_->setCallback([this](FootholdAscertainmentConfig& c, std::uint32_t level) { onReconfigure(c, level); });
   diagnostics_.setHardwareID("foothold_ascertainment");
   diagnostics_.add("ascertainment", this, &FootholdAscertainmentRos::diagnose);
   configured_ = true;
@@ -202,6 +209,7 @@ bool FootholdAscertainmentRos::start(const AscertainFootholdGoal& goal, Ascertai
   support_ground_ = tf_soles[index(otherLeg(swing_))].translation().z();
   wrenches_[0].clear();
   wrenches_[1].clear();
+  last_recorded_ = ros::Time(0);
   job_ = std::make_shared<Job>();
   job_->goal = goal;
   job_->goal.target.pose = tf2::toMsg(request.target);
@@ -224,6 +232,23 @@ void FootholdAscertainmentRos::send(double time, bool has_stance, const control:
   m.method = static_cast<std::uint8_t>(balancer.method);
   m.reference_force = balancer.reference_force;
   m.release_time = balancer.release_time;
+  if (has_balancer && balancer.parameters) {
+    const control::BalancerParameters& p = *balancer.parameters;
+    m.has_parameters = true;
+    m.gain = p.force.gain;
+    m.update_rate = p.force.update_rate;
+    m.max_force = p.force.max_force;
+    m.contact_threshold = p.contact_threshold;
+    m.stepping_amount = p.stepping.reference_amount;
+    m.stepping_tolerance = p.stepping.tolerance;
+    const control::ZmpMargins* margins[3] = {&p.zmp.forward, &p.zmp.backward, &p.zmp.sideways};
+    for (std::size_t i = 0; i < 3; ++i) {
+      m.zmp_limit[i] = margins[i]->limit;
+      m.front_margin[i] = margins[i]->front_margin;
+      m.rear_margin[i] = margins[i]->rear_margin;
+      m.max_stride[i] = margins[i]->max_stride;
+    }
+  }
   command_pub_.publish(m);
 }
 
@@ -256,13 +281,24 @@ void FootholdAscertainmentRos::onTimer(const ros::TimerEvent&) {
     double position = std::nan("");
     while (!wrenches_[leg].empty()) {
       const geometry_msgs::WrenchStamped& w = wrenches_[leg].front();
+      if (!last_recorded_.isZero() && w.header.stamp < last_recorded_ + ros::Duration(1.0 / record_rate_ - 1e-6)) {
+        wrenches_[leg].pop_front();  // between two recorded samples (~record_rate)
+        continue;
+      }
       Eigen::Isometry3d sole;
       if (!soleInOdom(leg, w.header.stamp, sole)) {
-        if ((now - w.header.stamp).toSec() > 1.0) {  // tf will never have it
+        // tf has not caught up with this sample yet (a loaded machine delays robot_state_publisher):
+        // keep it for the next update; drop it only once tf's newest data are well past its stamp.
+        ros::Time newest;
+        try {
+          newest = tf_buffer_.lookupTransform(odom_frame_, sole_frames_[leg], ros::Time(0)).header.stamp;
+        } catch (const tf2::TransformException&) {
+        }
+        if (!newest.isZero() && newest > w.header.stamp + ros::Duration(0.5)) {
           wrenches_[leg].pop_front();
           continue;
         }
-        break;  // tf not there yet: the next update
+        break;
       }
       position = sole.translation().z() - support_ground_;
       control::AscertainmentSample s;
@@ -272,6 +308,7 @@ void FootholdAscertainmentRos::onTimer(const ros::TimerEvent&) {
       s.reference_force = balancer_.reference_force;
       s.zmp_offset = Eigen::Vector2d(balancer_.zmp_offset.x, balancer_.zmp_offset.y);
       motion_->record(s, balancer_.zmp_valid);
+      last_recorded_ = w.header.stamp;
       AscertainmentSample out;
       out.header = w.header;
       out.stage = static_cast<std::uint8_t>(motion_->stage());
@@ -421,6 +458,57 @@ void FootholdAscertainmentRos::onGoal() {
 void FootholdAscertainmentRos::onPreempt() {
   std::lock_guard<std::mutex> lock(goal_mutex_);
   preempt_requested_ = true;
+}
+
+void FootholdAscertainmentRos::copyTunables(const control::AscertainmentConfig& c, FootholdAscertainmentConfig* t) {
+  t->gain = c.balancer.force.gain;
+  t->max_force = c.balancer.force.max_force;
+  t->contact_threshold = c.balancer.contact_threshold;
+  t->stepping_amount = c.motion.stepping_amount;
+  t->step_on_time = c.motion.step_on_time;
+  t->wait_time = c.motion.wait_time;
+  t->check_time = c.motion.check_time;
+  t->step_off_time = c.motion.step_off_time;
+  t->forward_limit = c.balancer.zmp.forward.limit;
+  t->forward_front_margin = c.balancer.zmp.forward.front_margin;
+  t->forward_rear_margin = c.balancer.zmp.forward.rear_margin;
+  t->backward_limit = c.balancer.zmp.backward.limit;
+  t->backward_front_margin = c.balancer.zmp.backward.front_margin;
+  t->backward_rear_margin = c.balancer.zmp.backward.rear_margin;
+  t->sideways_limit = c.balancer.zmp.sideways.limit;
+  t->sideways_front_margin = c.balancer.zmp.sideways.front_margin;
+  t->sideways_rear_margin = c.balancer.zmp.sideways.rear_margin;
+}
+
+void FootholdAscertainmentRos::onReconfigure(FootholdAscertainmentConfig& t, std::uint32_t) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  control::AscertainmentConfig c = config_;
+  c.balancer.force.gain = t.gain;
+  c.balancer.force.max_force = t.max_force;
+  c.balancer.contact_threshold = t.contact_threshold;
+  c.estimator.contact_threshold = t.contact_threshold;
+  c.motion.stepping_amount = c.balancer.stepping.reference_amount = t.stepping_amount;
+  c.motion.step_on_time = t.step_on_time;
+  c.motion.wait_time = t.wait_time;
+  c.motion.check_time = t.check_time;
+  c.motion.step_off_time = t.step_off_time;
+  c.balancer.zmp.forward = {t.forward_front_margin, t.forward_rear_margin, t.forward_limit, c.balancer.zmp.forward.max_stride};
+  c.balancer.zmp.backward = {t.backward_front_margin, t.backward_rear_margin, t.backward_limit, c.balancer.zmp.backward.max_stride};
+  c.balancer.zmp.sideways = {t.sideways_front_margin, t.sideways_rear_margin, t.sideways_limit, c.balancer.zmp.sideways.max_stride};
+  std::string error = motion_->active() ? "an ascertainment is in progress" : control::validate(c);
+  if (error.empty()) {
+    try {
+      auto motion = std::make_unique<control::AscertainmentMotion>(c.motion, c.balancer, envelope_, c.estimator);
+      motion_ = std::move(motion);
+      config_ = c;
+      ROS_INFO_NAMED("foothold_ascertainment", "reconfigured (from the next ascertainment)");
+      return;
+    } catch (const std::exception& e) {
+      error = e.what();
+    }
+  }
+  ROS_ERROR_NAMED("foothold_ascertainment", "reconfiguration refused: %s", error.c_str());
+  copyTunables(config_, &t);  // dynamic_reconfigure reports the values in force
 }
 
 void FootholdAscertainmentRos::diagnose(diagnostic_updater::DiagnosticStatusWrapper& status) {

@@ -68,6 +68,23 @@ TEST(AscertainmentSafety, GeneratorAbortWhilePressingIsSafe) {
   }
 }
 
+// The press carries the generator's balancer parameters to the host (here f_ref^max 60 N where the
+// host was configured with 100 N): stepping on stops at 60 N.
+TEST(AscertainmentSafety, ThePressCarriesTheGeneratorsParameters) {
+  double surface = 0.0, k = 0.0;
+  sc::AscertainmentConfig config;
+  sc::loadAscertainmentConfig(kAscertainmentConfig, config);
+  config.balancer.force.max_force = 60.0;
+  config.balancer.zmp.forward.rear_margin = 0.09;
+  AscertainmentRig rig(pressScene("board", ContactArea::kWhole, &surface, &k), &config);
+  ASSERT_TRUE(rig.host().setBalancerParameters(sc::BalancerParameters{}).isOk());
+  ASSERT_TRUE(rig.standUp());
+  const AscertainmentRun run = rig.ascertain(Leg::kRight, pressTarget(surface), sc::BalanceMethod::kPositionAndForce);
+  ASSERT_TRUE(run.outcome.status.isOk()) << run.outcome.status.message;
+  EXPECT_NEAR(run.outcome.estimate.force_converged, 60.0, 5.0);
+  EXPECT_NEAR(rig.host().balancer().parameters().force.max_force, 60.0, 1e-12);
+}
+
 TEST(AscertainmentSafety, UnreachableTargetAndNotStandingAreRefused) {
   double surface = 0.0, k = 0.0;
   AscertainmentRig rig(pressScene("board", ContactArea::kWhole, &surface, &k));

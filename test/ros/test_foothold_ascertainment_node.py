@@ -84,7 +84,7 @@ class FootholdAscertainmentTest(unittest.TestCase):
         self.assertTrue(cost.material.known)
         self.assertAlmostEqual(response.result.trial.safety_cost, -5.0 * math.log(k / 4.5e4), delta=0.01)
         self.assertAlmostEqual(cost.material.safety_cost, response.result.trial.safety_cost, delta=0.01)
-        self.assertGreater(self.samples, 1000, 'the time series was published')
+        self.assertGreater(self.samples, 2000, 'the time series was published')
         self.assertFalse(self.fallen)
 
     def test_3_action_gives_feedback_at_10_hz(self):
@@ -113,6 +113,16 @@ class FootholdAscertainmentTest(unittest.TestCase):
             duration = stamps[-1] - stamps[0]
             self.assertGreater(len(stamps) / duration, 9.5, '%d feedback messages in %.1f s' % (len(stamps), duration))
         self.assertFalse(self.fallen)
+
+
+    def test_4_reconfigure_refuses_what_breaks_eq4(self):
+        from dynamic_reconfigure.client import Client
+        client = Client('/foothold_ascertainment', timeout=10.0)
+        config = client.update_configuration({'forward_limit': 0.1})  # not < x_f^mgn = 0.09
+        self.assertAlmostEqual(config['forward_limit'], 0.04, delta=1e-9)
+        config = client.update_configuration({'wait_time': 4.0})
+        self.assertAlmostEqual(config['wait_time'], 4.0, delta=1e-9)
+        client.update_configuration({'wait_time': 5.0})
 
 
 if __name__ == '__main__':

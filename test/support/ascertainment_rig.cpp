@@ -91,7 +91,7 @@ AscertainmentRun AscertainmentRig::ascertain(Leg swing, const Eigen::Isometry3d&
   AscertainmentRun run;
   sc::ControllerHost& host = rig_.host();
   const robot::RobotDescription& d = rig_.description();
-  sc::AscertainmentMotion motion(config_.motion, host.balancer().parameters(), host.parameters().envelope, config_.estimator);
+  sc::AscertainmentMotion motion(config_.motion, config_.balancer, host.parameters().envelope, config_.estimator);
   sc::AscertainmentRequest request;
   request.swing_leg = swing;
   request.target = target;

@@ -199,6 +199,7 @@ class AscertainmentMotion {
   AscertainmentStart start_;
   std::vector<Move> moves_;
   std::size_t move_{0};
+  std::size_t ahead_{static_cast<std::size_t>(-1)};  ///< the move whose commands went out ahead of time
   double move_start_{0.0};
   double time_{0.0};
   AscertainmentStage stage_{AscertainmentStage::kIdle};

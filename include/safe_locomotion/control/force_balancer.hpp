@@ -14,6 +14,7 @@
 #include <Eigen/Core>
 
 #include <cstdint>
+#include <optional>
 #include <string>
 
 namespace safe_locomotion::control {
@@ -66,6 +67,9 @@ struct BalancerCommand {
   BalanceMethod method{BalanceMethod::kPositionAndForce};
   double reference_force{0.0};  ///< force-only f_ref [N]; 0 = parameters' force_only_reference
   double release_time{5.0};     ///< stepping off: f_ref to 0 over this [s], >= 0
+  /// A press may carry the balancer's parameters (the motion generator's configuration): the
+  /// controller host takes them before the press begins (its mass and gravity kept).
+  std::optional<BalancerParameters> parameters;
 };
 
 /// One control tick's measurement of the pressing sole, in the fixed frame.

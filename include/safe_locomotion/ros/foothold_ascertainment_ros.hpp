@@ -11,11 +11,13 @@
 
 #include <actionlib/server/simple_action_server.h>
 #include <diagnostic_updater/diagnostic_updater.h>
+#include <dynamic_reconfigure/server.h>
 #include <geometry_msgs/WrenchStamped.h>
 #include <ros/ros.h>
 #include <safe_locomotion/AscertainFoothold.h>
 #include <safe_locomotion/AscertainFootholdAction.h>
 #include <safe_locomotion/BalancerState.h>
+#include <safe_locomotion/FootholdAscertainmentConfig.h>
 #include <std_msgs/Bool.h>
 #include <tf2_ros/buffer.h>
 #include <tf2_ros/transform_listener.h>
@@ -58,6 +60,9 @@ class FootholdAscertainmentRos {
             const control::BalancerCommand& balancer);
   bool soleInOdom(std::size_t leg, const ros::Time& stamp, Eigen::Isometry3d& pose) const;
   void diagnose(diagnostic_updater::DiagnosticStatusWrapper& status);
+  /// dynamic_reconfigure: applied to the next ascertainment when valid, else refused as a whole.
+  void onReconfigure(FootholdAscertainmentConfig& config, std::uint32_t level);
+  static void copyTunables(const control::AscertainmentConfig& from, FootholdAscertainmentConfig* to);
 
   ros::NodeHandle nh_, private_nh_;
   bool configured_{false};
@@ -67,6 +72,8 @@ class FootholdAscertainmentRos {
   std::array<std::string, 2> sole_frames_{"l_sole", "r_sole"};
   double update_rate_{100.0}, feedback_rate_{10.0}, wrench_timeout_{1.0}, record_timeout_{5.0};
   double loaded_force_{50.0};
+  double record_rate_{200.0};
+  ros::Time last_recorded_;
   std::string record_service_;
 
   mutable std::mutex mutex_;
@@ -100,6 +107,8 @@ class FootholdAscertainmentRos {
   std::unique_ptr<Server> server_;
   ros::Timer timer_;
   diagnostic_updater::Updater diagnostics_;
+  boost::recursive_mutex reconfigure_mutex_;
+  std::unique_ptr<dynamic_reconfigure::Server<FootholdAscertainmentConfig>> reconfigure_;
 };
 
 }  // namespace safe_locomotion
