@@ -44,9 +44,18 @@ struct Press {
 
 BalancerParameters parameters() { return BalancerParameters{}; }
 
+BalancerCommand command(BalancerPhase phase, BalanceMethod method, double reference_force, double release_time) {
+  BalancerCommand c;
+  c.phase = phase;
+  c.method = method;
+  c.reference_force = reference_force;
+  c.release_time = release_time;
+  return c;
+}
+
 TEST(ForceBalancer, ShiftsTheCogByEquationOneForTheUpdatedReference) {
   Press p{ForceBalancer(parameters()), 1.0e4};
-  ASSERT_EQ(p.balancer.command({BalancerPhase::kPress, BalanceMethod::kPositionAndForce, 0.0, 5.0}, 0.0), "");
+  ASSERT_EQ(p.balancer.command(command(BalancerPhase::kPress, BalanceMethod::kPositionAndForce, 0.0, 5.0), 0.0), "");
   for (int i = 0; i < 15000; ++i) {
     const BalancerOutput& out = p.tick();
     const Eigen::Vector2d expected = cogShift(Eigen::Vector2d::Zero(), Eigen::Vector2d(0.30, 0.0), out.reference_force,
@@ -65,11 +74,11 @@ TEST(ForceBalancer, ShiftsTheCogByEquationOneForTheUpdatedReference) {
 
 TEST(ForceBalancer, ReleaseReturnsTheCogLinearlyWithoutK) {
   Press p{ForceBalancer(parameters()), 2.0e4};
-  p.balancer.command({BalancerPhase::kPress, BalanceMethod::kPositionAndForce, 0.0, 5.0}, 0.0);
+  p.balancer.command(command(BalancerPhase::kPress, BalanceMethod::kPositionAndForce, 0.0, 5.0), 0.0);
   for (int i = 0; i < 10000; ++i) p.tick();
   const double f0 = p.balancer.output().reference_force;
   ASSERT_GT(f0, 50.0);
-  ASSERT_EQ(p.balancer.command({BalancerPhase::kRelease, BalanceMethod::kPositionAndForce, 0.0, 4.0}, p.t), "");
+  ASSERT_EQ(p.balancer.command(command(BalancerPhase::kRelease, BalanceMethod::kPositionAndForce, 0.0, 4.0), p.t), "");
   const double t0 = p.t;
   for (int i = 0; i < 2000; ++i) p.tick();
   EXPECT_NEAR(p.balancer.output().reference_force, f0 * (1.0 - (p.t - kDt - t0) / 4.0), 0.1);
@@ -81,12 +90,12 @@ TEST(ForceBalancer, ReleaseReturnsTheCogLinearlyWithoutK) {
 
 TEST(ForceBalancer, PositionOnlyKeepsTheCogForceOnlyShiftsItAtOnce) {
   Press a{ForceBalancer(parameters()), 1.36e5};
-  a.balancer.command({BalancerPhase::kPress, BalanceMethod::kPositionOnly, 0.0, 5.0}, 0.0);
+  a.balancer.command(command(BalancerPhase::kPress, BalanceMethod::kPositionOnly, 0.0, 5.0), 0.0);
   for (int i = 0; i < 8000; ++i) EXPECT_TRUE(a.tick().cog_offset.isZero());
   // Position only: nothing stops the sole on the hard foothold: 12 mm x 1.36e5 N/m.
   EXPECT_NEAR(a.force(), 0.012 * 1.36e5, 1.0);
   Press b{ForceBalancer(parameters()), 1.36e5};
-  b.balancer.command({BalancerPhase::kPress, BalanceMethod::kForceOnly, 0.0, 5.0}, 0.0);
+  b.balancer.command(command(BalancerPhase::kPress, BalanceMethod::kForceOnly, 0.0, 5.0), 0.0);
   for (int i = 0; i < 600; ++i) b.tick();
   EXPECT_EQ(b.force(), 0.0) << "not touching yet";
   EXPECT_NEAR(b.balancer.output().cog_offset.norm(), 0.04, 1e-9) << "shifted for 150 N before any force";
@@ -94,7 +103,7 @@ TEST(ForceBalancer, PositionOnlyKeepsTheCogForceOnlyShiftsItAtOnce) {
 
 TEST(ForceBalancer, ForceOnlyOnASoftFootholdTripsTheSteppingGuard) {
   Press p{ForceBalancer(parameters()), 5.0e3};
-  p.balancer.command({BalancerPhase::kPress, BalanceMethod::kForceOnly, 0.0, 5.0}, 0.0);
+  p.balancer.command(command(BalancerPhase::kPress, BalanceMethod::kForceOnly, 0.0, 5.0), 0.0);
   for (int i = 0; i < 20000 && !p.balancer.output().aborted; ++i) p.tick(-0.05);
   ASSERT_TRUE(p.balancer.output().aborted);
   EXPECT_EQ(p.balancer.output().abort.code, StatusCode::kSteppingLimit) << p.balancer.output().abort.message;
@@ -104,7 +113,7 @@ TEST(ForceBalancer, ForceOnlyOnASoftFootholdTripsTheSteppingGuard) {
 TEST(ForceBalancer, CollapseAbortsWithinTheForceFilterTime) {
   Press p{ForceBalancer(parameters()), 2.0e4};
   p.collapse_at = 60.0;
-  p.balancer.command({BalancerPhase::kPress, BalanceMethod::kPositionAndForce, 0.0, 5.0}, 0.0);
+  p.balancer.command(command(BalancerPhase::kPress, BalanceMethod::kPositionAndForce, 0.0, 5.0), 0.0);
   int ticks_after = -1;
   for (int i = 0; i < 10000; ++i) {
     const bool was = p.collapsed;
@@ -121,15 +130,15 @@ TEST(ForceBalancer, CollapseAbortsWithinTheForceFilterTime) {
   // The COG goes back over abort_time.
   for (int i = 0; i < 600; ++i) p.tick();
   EXPECT_TRUE(p.balancer.output().cog_offset.isZero());
-  EXPECT_NE(p.balancer.command({BalancerPhase::kPress, BalanceMethod::kPositionAndForce, 0.0, 5.0}, p.t), "")
+  EXPECT_NE(p.balancer.command(command(BalancerPhase::kPress, BalanceMethod::kPositionAndForce, 0.0, 5.0), p.t), "")
       << "no press while the abort is in force";
-  EXPECT_EQ(p.balancer.command({BalancerPhase::kIdle, BalanceMethod::kPositionAndForce, 0.0, 5.0}, p.t), "");
+  EXPECT_EQ(p.balancer.command(command(BalancerPhase::kIdle, BalanceMethod::kPositionAndForce, 0.0, 5.0), p.t), "");
   EXPECT_FALSE(p.balancer.output().aborted);
 }
 
 TEST(ForceBalancer, SensorDropoutAbortsAfterTheTimeout) {
   Press p{ForceBalancer(parameters()), 2.0e4};
-  p.balancer.command({BalancerPhase::kPress, BalanceMethod::kPositionAndForce, 0.0, 5.0}, 0.0);
+  p.balancer.command(command(BalancerPhase::kPress, BalanceMethod::kPositionAndForce, 0.0, 5.0), 0.0);
   for (int i = 0; i < 4000; ++i) p.tick();
   p.dropout = true;
   const double t0 = p.t;
@@ -146,9 +155,9 @@ TEST(ForceBalancer, RejectsBadParametersAndCommands) {
   p.contact_threshold = 200.0;
   EXPECT_NE(validate(p), "");
   ForceBalancer b;
-  EXPECT_NE(b.command({BalancerPhase::kRelease, BalanceMethod::kPositionAndForce, 0.0, 5.0}, 0.0), "");
-  EXPECT_NE(b.command({BalancerPhase::kPress, BalanceMethod::kPositionAndForce, std::nan(""), 5.0}, 0.0), "");
-  EXPECT_NE(b.command({BalancerPhase::kPress, static_cast<BalanceMethod>(7), 0.0, 5.0}, 0.0), "");
+  EXPECT_NE(b.command(command(BalancerPhase::kRelease, BalanceMethod::kPositionAndForce, 0.0, 5.0), 0.0), "");
+  EXPECT_NE(b.command(command(BalancerPhase::kPress, BalanceMethod::kPositionAndForce, std::nan(""), 5.0), 0.0), "");
+  EXPECT_NE(b.command(command(BalancerPhase::kPress, static_cast<BalanceMethod>(7), 0.0, 5.0), 0.0), "");
 }
 
 }  // namespace
