@@ -54,7 +54,9 @@ int repeat(int n) {
   sc::AscertainmentConfig config;
   sc::loadAscertainmentConfig(wt::kAscertainmentConfig, config);
   bool ok = true;
+  const char* only = std::getenv("ASCERTAINMENT_REPEAT_ONLY");  // one material (while tuning)
   for (const char* material : {"metal_frame", "board", "sponge"}) {
+    if (only && std::string(only) != material) continue;
     std::vector<double> k;
     for (int seed = 1; seed <= n; ++seed) {
       setenv("WALKING_TEST_SEED", std::to_string(seed).c_str(), 1);

@@ -54,5 +54,6 @@ estimator:
                               # front row on the stiff metal frame chatters at ~26 Hz with 5.3 N around its mean
   max_force_drift: 5.0        # largest |slope of F_z| x window length [N]
   max_position_drift: 0.0005  # largest |slope of P_z| x window length [m]
-  crossing_force_band: 10.0   # half width of the F_z band fitted at the F_th crossings [N], < F_th
+  crossing_force_band: 15.0   # half width of the F_z band fitted at the F_th crossings [N], < F_th (a wider band
+                              # averages the touch-down chatter: metal frame spread 2.6 % -> 1.3 % over 8 seeds)
   min_delta_position: 0.0001  # dP_z at or below this is no displacement [m]

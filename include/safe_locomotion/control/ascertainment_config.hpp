@@ -12,11 +12,11 @@
 namespace safe_locomotion::control {
 
 /// The Eq. 5 estimator's thresholds for the ascertainment (the safety library's defaults but F_th
-/// 20 N, a 10 N crossing band and 8 N of force noise allowed in the check window).
+/// 20 N, a 15 N crossing band and 8 N of force noise allowed in the check window).
 inline safety::StiffnessEstimatorParameters ascertainmentEstimatorDefaults() {
   safety::StiffnessEstimatorParameters e;
   e.contact_threshold = 20.0;
-  e.crossing_force_band = 10.0;
+  e.crossing_force_band = 15.0;
   e.max_force_std = 8.0;
   return e;
 }
