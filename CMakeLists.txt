@@ -41,7 +41,10 @@ catkin_python_setup()
 # ---- interfaces (msg/ srv/ action/) ----
 add_message_files(FILES
   AscertainmentResult.msg
+  AscertainmentSample.msg
   AscertainmentTrial.msg
+  BalancerCommand.msg
+  BalancerState.msg
   Footstep.msg
   FootstepArray.msg
   MaterialCost.msg
@@ -70,7 +73,7 @@ add_action_files(FILES
   PlanFootsteps.action
 )
 generate_messages(DEPENDENCIES actionlib_msgs geometry_msgs std_msgs)
-generate_dynamic_reconfigure_options(cfg/FootstepPlanner.cfg)
+generate_dynamic_reconfigure_options(cfg/FootholdAscertainment.cfg cfg/FootstepPlanner.cfg)
 
 catkin_package(
   INCLUDE_DIRS include
@@ -105,6 +108,7 @@ include(cmake/planner.cmake)
 include(cmake/control.cmake)
 include(cmake/sim.cmake)
 include(cmake/walking.cmake)
+include(cmake/ascertainment.cmake)
 include(cmake/perception.cmake)
 include(cmake/mapping.cmake)
 # ROS wrappers and nodes: one file per node family, after ros.cmake makes ROS headers visible.
@@ -116,6 +120,7 @@ include(cmake/nodes_safety_cost_db.cmake)
 include(cmake/nodes_chidori_sim.cmake)
 include(cmake/nodes_footstep_planner.cmake)
 include(cmake/nodes_material_segmentation.cmake)
+include(cmake/nodes_foothold_ascertainment.cmake)
 
 install(DIRECTORY include/${PROJECT_NAME}/
   DESTINATION ${CATKIN_PACKAGE_INCLUDE_DESTINATION}

@@ -65,6 +65,7 @@ ControllerHostRos::ControllerHostRos(ros::NodeHandle nh, ros::NodeHandle private
       nh_, "execute_footsteps", [this](GoalHandle handle) { onGoal(handle); },
       [this](GoalHandle handle) { onCancel(handle); }, false);
   server_->start();
+  balancer_ = std::make_unique<BalancerRos>(nh_, *host_, odom_frame_, control_period);  // foothold ascertainment
   configured_ = true;
 }
 
@@ -190,6 +191,7 @@ void ControllerHostRos::spinOnce() {
 
 void ControllerHostRos::afterTick() {
   ++ticks_;
+  if (balancer_) balancer_->afterTick();
   const double time = host_->robotTime();
   if (time < last_time_) server_->clockRestarted();  // a reset: the host ended its goals already
   last_time_ = time;
