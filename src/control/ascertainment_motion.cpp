@@ -97,7 +97,11 @@ Outcome AscertainmentMotion::start(const AscertainmentRequest& request, const As
   if (robot.fallen) return {StatusCode::kRobotNotReady, "the robot has fallen"};
   if (!robot.standing) return {StatusCode::kRobotNotReady, "the robot is not standing at rest in double support"};
   const Leg support = otherLeg(request.swing_leg);
-  const std::string why = robot::checkStep(envelope_, request.swing_leg, robot.soles[index(support)], request.target,
+  // The press keeps the COG over the support sole: the walking envelope's stride-and-height limit
+  // (the rear leg's reach while the weight moves onto a higher or lower foot) does not apply.
+  robot::StepEnvelope reach = envelope_;
+  reach.max_stride_with_height = std::max(reach.max_forward, reach.max_backward);
+  const std::string why = robot::checkStep(reach, request.swing_leg, robot.soles[index(support)], request.target,
                                            motion_.envelope_tolerance);
   if (!why.empty()) return {StatusCode::kUnreachableStep, "the target is out of reach of the swing leg: " + why};
   request_ = request;
