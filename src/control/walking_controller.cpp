@@ -290,15 +290,16 @@ BodyIkResult WalkingController::solveIkWithinLimits(BodyTarget& commanded) {
     target->cog.z() += offset;
     return solveIk(*target);
   };
-  BodyTarget target;
   const double relax = kHeightRelaxRate * dt();
   const double relaxed = height_offset_ > 0.0 ? std::max(0.0, height_offset_ - relax) : std::min(0.0, height_offset_ + relax);
-  BodyIkResult ik = at(relaxed, &target);
+  BodyTarget relaxed_target;
+  const BodyIkResult ik = at(relaxed, &relaxed_target);
   if (ik.ok()) {
     height_offset_ = relaxed;
-    commanded = target;
+    commanded = relaxed_target;
     return ik;
   }
+  BodyTarget target;
   const int steps = static_cast<int>(kMaxHeightOffset / kHeightSearchStep);
   for (int k = 1; k <= steps; ++k) {
     for (double sign : {1.0, -1.0}) {
@@ -311,7 +312,7 @@ BodyIkResult WalkingController::solveIkWithinLimits(BodyTarget& commanded) {
       return found;
     }
   }
-  at(height_offset_, &commanded);
+  commanded = relaxed_target;  // none solvable: the IK's failure stands (the last references are held)
   return ik;
 }
 
