@@ -2,9 +2,11 @@
 """rostest: foothold_ascertainment presses the simulated robot's right sole on a board block through
 the driver's topics, returns Table III's board stiffness within 25 % and stores it through
 safety_cost_db's record_trial; the action gives feedback at >= 10 Hz (simulated time); a target out
-of reach is refused before the robot moves; the robot never falls."""
+of reach is refused before the robot moves; hostile requests (NaN, inf, zero or non-unit quaternions,
+an unknown leg or frame, 1e300 m) are refused within 1 s with their status; the robot never falls."""
 import math
 import threading
+import time
 import unittest
 
 import actionlib
@@ -65,6 +67,41 @@ class FootholdAscertainmentTest(unittest.TestCase):
                 return response
             rospy.sleep(1.0)
         return response
+
+    def test_0_hostile_requests_are_refused_at_once(self):
+        """Each refused before the robot moves, with its status, within 1 s; the robot never falls."""
+        def step(x=0.28, y=-0.1, z=0.03, quaternion=(0.0, 0.0, 0.0, 1.0), leg=Footstep.RIGHT):
+            s = target(x, y, z)
+            s.leg = leg
+            o = s.pose.orientation
+            o.x, o.y, o.z, o.w = quaternion
+            return s
+        rows = [
+            ('leg 7', step(leg=7), 'odom', Status.INVALID_ARGUMENT),
+            ('NaN x', step(x=float('nan')), 'odom', Status.INVALID_ARGUMENT),
+            ('inf z', step(z=float('inf')), 'odom', Status.INVALID_ARGUMENT),
+            ('zero quaternion', step(quaternion=(0.0, 0.0, 0.0, 0.0)), 'odom', Status.INVALID_ARGUMENT),
+            ('quaternion of norm 2', step(quaternion=(0.0, 0.0, 0.0, 2.0)), 'odom', Status.INVALID_ARGUMENT),
+            ('NaN quaternion', step(quaternion=(float('nan'), 0.0, 0.0, 1.0)), 'odom', Status.INVALID_ARGUMENT),
+            ('unknown frame', step(), 'nowhere', Status.UNKNOWN_FRAME),
+            ('1e300 m ahead', step(x=1e300), 'odom', Status.UNREACHABLE_STEP),
+            ('1 m below', step(z=-1.0), 'odom', Status.UNREACHABLE_STEP),
+        ]
+        for name, footstep, frame, expected in rows:
+            request = AscertainFootholdRequest()
+            request.header.frame_id = frame
+            request.target = footstep
+            request.record = True
+            for _ in range(20):  # until the robot stands (ROBOT_NOT_READY before)
+                sent = time.monotonic()
+                response = self.ascertain(request)
+                elapsed = time.monotonic() - sent
+                if response.status.code != Status.ROBOT_NOT_READY:
+                    break
+                rospy.sleep(1.0)
+            self.assertEqual(response.status.code, expected, '%s: %s' % (name, response.status.message))
+            self.assertLess(elapsed, 1.0, name)
+            self.assertFalse(self.fallen, name)
 
     def test_1_unreachable_target_is_refused(self):
         response = self.call(target(0.8, -0.1, 0.03), False)
