@@ -50,18 +50,14 @@ Stride walkStride(double dx) {
   return result;
 }
 
-// The planner's plan of a shipped world walked from its start; false on a fall.
+// The planner's plan of a shipped world (Table IV's costs known) walked from its start.
 safe_locomotion::walking_test::PlannedWalk walkWorld(const std::string& world) {
   namespace pl = safe_locomotion::planner;
   const auto scene = safe_locomotion::scenario::loadScenario("config/worlds/" + world + ".yaml");
   wt::WalkingRig rig(scene);
   if (!rig.standUp()) return {};
   pl::FootstepPlanner planner(pl::loadFootstepModel("config/chidori_footsteps.yaml"), pl::PlannerParameters{});
-  safe_locomotion::terrain::SafetyCostTable costs;
-  for (const auto& [name, material] : scene.materials) costs.set(name, 0.0);
-  costs.set("sponge", 8.59);
-  costs.set("metal_frame", 2.35);
-  return wt::planAndWalk(rig, planner, safe_locomotion::terrain::rasterizeScenario(scene), costs,
+  return wt::planAndWalk(rig, planner, safe_locomotion::terrain::rasterizeScenario(scene), wt::knownCosts(scene),
                          {scene.goal->x, scene.goal->y, scene.goal->yaw}, world);
 }
 

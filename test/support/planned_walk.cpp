@@ -26,6 +26,14 @@ Eigen::Vector3d middle(const std::array<Eigen::Isometry3d, 2>& soles) {
 
 }  // namespace
 
+terrain::SafetyCostTable knownCosts(const scenario::Scenario& scene) {
+  terrain::SafetyCostTable costs;
+  for (const auto& [name, material] : scene.materials) costs.set(name, 0.0);
+  costs.set("sponge", 8.59);
+  costs.set("metal_frame", 2.35);
+  return costs;
+}
+
 double PlannedWalk::worst() const { return errors.empty() ? 0.0 : *std::max_element(errors.begin(), errors.end()); }
 
 PlannedWalk planAndWalk(WalkingRig& rig, pl::FootstepPlanner& planner, const terrain::TerrainMap& map,

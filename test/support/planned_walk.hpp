@@ -26,6 +26,9 @@ struct PlannedWalk {
   double worst() const;     ///< [m]
 };
 
+/// Every material of `scene` known: floor-like ones free, Table IV's sponge and metal frame as measured.
+terrain::SafetyCostTable knownCosts(const scenario::Scenario& scene);
+
 /// Plans to `goal` and walks the plan (the rig's own on_tick is called too). `verbose` prints every step's offset from its stance foot
 /// and every landing's error to stdout (prefixed with `what`).
 PlannedWalk planAndWalk(WalkingRig& rig, planner::FootstepPlanner& planner, const terrain::TerrainMap& map,

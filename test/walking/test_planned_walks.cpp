@@ -53,15 +53,6 @@ pl::FootstepPlanner chidoriPlanner() {
   return pl::FootstepPlanner(pl::loadFootstepModel("config/chidori_footsteps.yaml"), pl::PlannerParameters{});
 }
 
-// Every material of the scenario known: floor-like ones free, Table IV's two as measured.
-terrain::SafetyCostTable knownCosts(const scenario::Scenario& scene) {
-  terrain::SafetyCostTable costs;
-  for (const auto& [name, material] : scene.materials) costs.set(name, 0.0);
-  costs.set("sponge", 8.59);
-  costs.set("metal_frame", 2.35);
-  return costs;
-}
-
 TEST(PlannedWalks, FlatGroundTwentyGoalsOfTheJskGrid) {
   const scenario::Scenario scene = planner_scenes::floorOnly(9.0, 9.0, 0.0, 0.0);
   WalkingRig rig(scene);
