@@ -37,8 +37,9 @@ gait:
   # too), so that its swing sole travels at most max_swing_speed and turns at most max_swing_yaw_rate
   # on average over the swing. 0 switches either off. Tuned on the step envelope's corners (0.30 m
   # ahead, 0.28 m beside, 20 deg out, 12 steps): at 1.0 s per step they fall after 6 steps, at 1.1 s
-  # they land within 12.4 mm; the planner's own flat-ground plans (scripts/soak --planned) fall in 3
-  # of 20 goals at 0.75 m/s and 0.8 rad/s, none at 0.6 and 0.6.
+  # they land within 12.4 mm (a driver on the walking rig, COG at 0.66 m); the planner's 20 flat-ground
+  # plans of the goal grid, each walked from a fresh start, fall in 3 goals at 0.75 m/s and 0.8 rad/s,
+  # none at 0.6 and 0.6 (planned_walks_check walks them one after the other: see docs/control.md).
   max_swing_speed: 0.625            # [m/s]: 1.2 s per 0.30 m stride (0.60 m sole travel): 0.25 m/s
   max_swing_yaw_rate: 0.6           # [rad/s]: 1.45 s for a 40 deg zigzag swing (alternating 20 deg turns)
   # Reach: where the soles (a double support's two, a single support's support sole and swing
