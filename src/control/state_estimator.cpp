@@ -44,6 +44,12 @@ double springStep(double x, double force, double stiffness, double damping, doub
   return rest + (x - rest) * std::exp(-dt * stiffness / damping);
 }
 
+// Angle of the twist about the world vertical in the swing-twist split of `rotation` [rad].
+double twistAboutVertical(const Eigen::Matrix3d& rotation) {
+  const Eigen::Quaterniond q(rotation);
+  return 2.0 * std::atan2(q.z(), q.w());
+}
+
 }  // namespace
 
 void StateEstimator::filterSprings(double dt, const std::array<double, 2>& normal_force) {
@@ -133,7 +139,12 @@ void StateEstimator::compute(const std::array<LegJoints, 2>& joints,
   if (imu_orientation && parameters_.use_imu_tilt) {
     const Eigen::Matrix3d imu_waist = imu_orientation->normalized().toRotationMatrix() *
                                       model_.imu_in_waist.linear().transpose();
-    waist_rotation = withYaw(imu_waist, yawOf(waist_rotation));
+    // The anchor does not twist about the vertical; its tilt may change: a sole on a soft foothold
+    // pitches and rolls while it bears the load, and keeping the whole orientation it had when it
+    // took the anchor turned that tilt into a heading error (0.7 deg after a metal-frame crossing).
+    const Eigen::Matrix3d level = withYaw(imu_waist, 0.0);
+    const double twist = twistAboutVertical(level * in_waist[a].linear() * anchor.linear().transpose());
+    waist_rotation = Eigen::AngleAxisd(-twist, Eigen::Vector3d::UnitZ()).toRotationMatrix() * level;
   }
   Eigen::Isometry3d waist = Eigen::Isometry3d::Identity();
   waist.linear() = waist_rotation;

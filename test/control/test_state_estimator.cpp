@@ -76,6 +76,32 @@ TEST(StateEstimator, ImuHeadingIsIgnoredItsTiltIsUsed) {
   EXPECT_LT(distance(e.sole[1], soles[1]), 1e-6);
 }
 
+// A loaded sole on a soft foothold pitches and rolls under its load; only its heading is the
+// ground's. The old estimate kept the anchor's whole orientation from when it took the load, which
+// turned a later tilt of a turned sole into a heading error (0.7 deg after the Fig. 9 metal-frame
+// crossing).
+TEST(StateEstimator, AnAnchorThatTiltsUnderItsLoadKeepsItsHeading) {
+  Rig rig;
+  StateEstimator estimator(rig.model, {});
+  const Eigen::Isometry3d left = pose(0.0, 0.1, 0.0, 0.35), right = pose(0.0, -0.1, 0.0);
+  ASSERT_EQ(estimator.reset({left, right}), "");
+  ASSERT_TRUE(estimator.update(0.001, rig.joints(pose(0.0, 0.0, 0.6, 0.17), {left, right}), {650, 0},
+                               Eigen::Quaterniond(pose(0.0, 0.0, 0.6, 0.17).linear()))
+                  .valid);
+  // The left sole (turned 20 deg) tilts 0.13 rad about a horizontal axis (no twist about the
+  // vertical), the waist stays upright.
+  Eigen::Isometry3d tilted = left;
+  tilted.linear() = Eigen::AngleAxisd(0.13, Eigen::Vector3d(0.8, 0.6, 0.0)).toRotationMatrix() * left.linear();
+  const Eigen::Isometry3d waist = pose(0.0, 0.0, 0.6, 0.17);
+  Eigen::Isometry3d swing = pose(0.05, -0.12, 0.05);
+  const StateEstimate& e =
+      estimator.update(0.001, rig.joints(waist, {tilted, swing}), {650, 0}, Eigen::Quaterniond(waist.linear()));
+  ASSERT_TRUE(e.valid);
+  EXPECT_NEAR(wrapAngle(yawOf(e.waist) - 0.17), 0.0, 1e-4) << "waist heading";
+  EXPECT_LT((e.sole[0].linear() - tilted.linear()).norm(), 1e-4) << "anchor orientation";
+  EXPECT_LT(distance(e.sole[1], swing), 1e-4) << e.sole[1].translation().transpose();
+}
+
 TEST(StateEstimator, LegComplianceAndRubberAreSpringDampersDrivenByTheForce) {
   Rig rig;
   rig.model.leg_stiffness = 4.0e4;

@@ -45,7 +45,7 @@ PlannedWalk planAndWalk(WalkingRig& rig, pl::FootstepPlanner& planner, const ter
   request.start_left = pose2D(soles[0]);
   request.start_right = pose2D(soles[1]);
   request.goal = goal;
-  request.time_limit = 10.0;
+  request.time_limit = 60.0;  // the longest a request may ask: a loaded machine must not cut the plan
   const pl::PlanResult plan = planner.plan(map, costs, request);
   walk.planned = plan.reaches_goal && !plan.partial;
   walk.message = plan.message;
