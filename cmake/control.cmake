@@ -9,6 +9,7 @@ add_library(${PROJECT_NAME}_control
   src/control/body_mass_model.cpp
   src/control/cog_shift.cpp
   src/control/controller_host.cpp
+  src/control/cop_stabilizer.cpp
   src/control/force_balancer.cpp
   src/control/gait_generator.cpp
   src/control/gait_plan.cpp
@@ -38,7 +39,8 @@ install(TARGETS ${PROJECT_NAME}_control
 
 if(CATKIN_ENABLE_TESTING)
   foreach(name preview_controller gait_generator leg_kinematics stance_mode balance_monitor landing_feedback
-               state_estimator reference_force_updater cog_shift zmp_limit stepping_guard force_balancer)
+               state_estimator reference_force_updater cog_shift zmp_limit stepping_guard force_balancer
+               cop_stabilizer)
     catkin_add_gtest(test_control_${name} test/control/test_${name}.cpp)
     target_link_libraries(test_control_${name} ${PROJECT_NAME}_control)
   endforeach()

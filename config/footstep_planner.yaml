@@ -11,7 +11,7 @@ lattice_resolution: 0.02    # cell of the lattice-level backward Dijkstra (exact
 
 # --- footholds (sole query) ---
 support_tolerance: 0.015    # a cell supports the sole when within this of the sole plane [m]
-min_supported_fraction: 0.9 # share of the sole area that must be supported (0, 1]
+min_supported_fraction: 1.0 # share of the sole area that must be supported (0, 1]; the whole sole: on a soft foothold the CoP needs all of it
 max_tilt: 0.26              # largest sole plane tilt [rad]
 max_roughness: 0.02         # largest height deviation under the sole [m]
 obstacle_margin: 0.02       # a foothold keeps this far from anything higher than it (block edges, debris), for landing errors [m], in [0, 0.2]

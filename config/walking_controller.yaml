@@ -102,6 +102,22 @@ landing_feedback:
   decay_time: 0.3           # [s]
   max_offset: 0.05          # a larger live correction (a slip, a fall) is ignored [m]
 
+# DCM feedback on the centre of pressure while one sole bears the robot (walking only; the stance
+# mode's balancer has its own ZMP control): the measured COM's DCM error against the plan moves the
+# desired CoP, p_d = p_ref + dcm_gain (xi - xi_ref), and the sole turns at cop_gain times its CoP
+# error until its CoP is there. Needed on soft footholds: the Fig. 9 metal frame under the whole
+# sole tilts at ~130 N m/rad in roll, below m g z_c = 460, and the robot fell off it in single
+# support with the lean stabiliser alone. Chosen with the planned walks (scripts/soak --planned):
+# dcm_gain 1.5 and 2 walk Fig. 6 and Fig. 9 end to end (4-15 mm), 0 falls on the metal frame.
+cop_stabilizer:
+  dcm_gain: 2.0             # K of p_d = p_ref + K (xi - xi_ref) [-]; 0: off, else > 1
+  cop_gain: 30.0            # sole tilt rate per metre of CoP error [rad/(s m)]
+  return_time: 1.0          # a loaded sole's tilt returns to none with this time constant [s]
+  release_time: 0.1         # the same once the sole bears no load (before it swings) [s]
+  max_tilt: 0.25            # [rad]
+  cop_margin: 0.015         # the desired CoP stays this far inside the sole's edges [m]
+  velocity_filter_time: 0.02  # low-pass on the measured COM velocity [s]
+
 # Leg inverse kinematics (analytic start, damped least-squares refinement).
 ik:
   position_tolerance: 1.0e-6     # accepted position residual [m]; beyond it a pose is "unreachable"

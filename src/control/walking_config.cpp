@@ -119,6 +119,7 @@ std::string validate(const WalkingControllerConfig& c) {
   if (!(c.landing.ramp_time >= 0.0) || !(c.landing.decay_time >= 0.0) || !(c.landing.max_offset > 0.0) ||
       !std::isfinite(c.landing.ramp_time + c.landing.decay_time + c.landing.max_offset))
     return "landing_feedback: ramp_time and decay_time must be finite and >= 0, max_offset > 0";
+  if (std::string e = validate(c.cop); !e.empty()) return e;
   return "";
 }
 
@@ -177,6 +178,15 @@ WalkingControllerConfig parseWalkingControllerConfig(const std::string& yaml, co
             .number("ramp_time", c.landing.ramp_time)
             .number("decay_time", c.landing.decay_time)
             .number("max_offset", c.landing.max_offset);
+      })
+      .section("cop_stabilizer", [&](Section& s) {
+        s.number("dcm_gain", c.cop.dcm_gain)
+            .number("cop_gain", c.cop.cop_gain)
+            .number("return_time", c.cop.return_time)
+            .number("release_time", c.cop.release_time)
+            .number("max_tilt", c.cop.max_tilt)
+            .number("cop_margin", c.cop.cop_margin)
+            .number("velocity_filter_time", c.cop.velocity_filter_time);
       })
       .section("ik", [&](Section& s) {
         s.number("position_tolerance", c.ik.position_tolerance)

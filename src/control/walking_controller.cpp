@@ -45,6 +45,10 @@ bool finite(const MeasuredState& m) {
   return std::isfinite(m.time);
 }
 
+double meanHeight(const std::array<Eigen::Isometry3d, 2>& soles) {
+  return 0.5 * (soles[0].translation().z() + soles[1].translation().z());
+}
+
 }  // namespace
 
 const char* toString(ControllerMode mode) {
@@ -62,7 +66,8 @@ WalkingController::WalkingController(const WalkingControllerConfig& config, cons
       body_(body),
       generator_(config.preview, config.gait),
       stance_(stanceParameters(config)),
-      landing_(config.landing) {
+      landing_(config.landing),
+      cop_(config.cop) {
   for (const LegGeometry& leg : body_.legs) {
     const std::string error = validate(leg);
     if (!error.empty()) throw std::invalid_argument("WalkingController: " + error);
@@ -73,6 +78,7 @@ WalkingController::WalkingController(const WalkingControllerConfig& config, cons
 std::string WalkingController::initialize(const MeasuredState& measured) {
   if (!finite(measured)) return "measured state has NaN or invalid poses";
   landing_.reset();
+  cop_.reset();
   // Where the waist (and so the model COG) is now: the left sole seen through the left leg's FK.
   const Eigen::Isometry3d sole_in_waist = legForwardKinematics(body_.legs[0], measured.joints[0]);
   const Eigen::Isometry3d waist = measured.feet[0].sole_pose * sole_in_waist.inverse();
@@ -94,6 +100,7 @@ std::string WalkingController::initialize(const MeasuredState& measured) {
   current_ = stance_.current();
   sole_size_ = measured.feet[0].sole_size;
   output_.joints = measured.joints;
+  measured_soles_ = start.sole;
   filtered_load_ = {0.0, 0.0};  // ramps up over filter_time from the posture the robot stands in
   reach_drop_ = 0.0;
   height_offset_ = 0.0;
@@ -113,8 +120,18 @@ std::string WalkingController::walk(const std::vector<Footstep>& steps, const st
   if (!atRest()) return "not at rest in double support (stance target not reached or a foot lifted)";
   const BodyTarget& now = stance_.current();
   const Eigen::Vector2d cog = now.cog.head<2>();
-  const std::string error = gait ? generator_.start(now.sole[0], now.sole[1], steps, *gait, cog)
-                                 : generator_.start(now.sole[0], now.sole[1], steps, cog);
+  // The footsteps are in the estimate's frame, the gait in the frame of the controller's own
+  // targets; their heights part as the estimate's drifts (~1 mm a step). Each step keeps its
+  // height relative to the feet as they stand: without this a flat step after a long walk was
+  // commanded 25 mm below the floor and landed early and hard. (x, y and yaw: the landing feedback
+  // places the swing sole against the measured stance sole.)
+  const double drift = meanHeight(now.sole) - meanHeight(measured_soles_);
+  const Eigen::Isometry3d target_from_estimate(Eigen::Translation3d(0.0, 0.0, drift));
+  std::vector<Footstep> in_target_frame = steps;
+  for (Footstep& step : in_target_frame) step.sole = target_from_estimate * step.sole;
+  estimate_from_target_ = target_from_estimate.inverse();
+  const std::string error = gait ? generator_.start(now.sole[0], now.sole[1], in_target_frame, *gait, cog)
+                                 : generator_.start(now.sole[0], now.sole[1], in_target_frame, cog);
   if (!error.empty()) return error;
   step_results_.clear();
   landing_due_.clear();
@@ -168,7 +185,7 @@ void WalkingController::recordLandings(const MeasuredState& measured) {
     StepResult r;
     r.index = static_cast<int>(i);
     r.leg = step.leg;
-    r.planned = step.sole;
+    r.planned = estimate_from_target_ * step.sole;
     r.measured = measured.feet[index(step.leg)].sole_pose;
     r.position_error = (r.measured.translation() - r.planned.translation()).norm();
     r.yaw_error = std::abs(wrapAngle(yawOf(r.measured) - yawOf(r.planned)));
@@ -207,7 +224,15 @@ BodyTarget WalkingController::compensateCompliance(const BodyTarget& target) {
   return compensated;
 }
 
-BodyTarget WalkingController::compensateTilt(const MeasuredState& measured, const BodyTarget& target) {
+Eigen::Vector3d WalkingController::measuredCom(const MeasuredState& measured, const BalanceState& balance) const {
+  const std::size_t j = balance.feet[0].normal_force >= balance.feet[1].normal_force ? 0 : 1;
+  const Eigen::Isometry3d waist =
+      measured.feet[j].sole_pose * legForwardKinematics(body_.legs[j], measured.joints[j]).inverse();
+  return waist * (mass_.empty() ? body_.cog_in_waist : mass_.cogInWaist(measured.joints));
+}
+
+BodyTarget WalkingController::compensateTilt(const MeasuredState& measured, const BalanceState& balance,
+                                             const BodyTarget& target) {
   const ComplianceCompensation& c = config_.compliance;
   // Waist lean from the IMU, as a yaw-free rotation vector: the commanded waist is upright.
   Eigen::Vector3d lean = Eigen::Vector3d::Zero();
@@ -235,10 +260,15 @@ BodyTarget WalkingController::compensateTilt(const MeasuredState& measured, cons
     sole_tilt_[j] += rate * (wanted - sole_tilt_[j]);
     const double angle = sole_tilt_[j].norm();
     if (angle > 0.2) sole_tilt_[j] *= 0.2 / angle;  // never more than the rubber can tilt [rad]
-    if (angle > 1e-9) {
+    SoleCopInput cop;
+    cop.single_support = mode_ == ControllerMode::kWalking && loaded && !target.support[1 - j];
+    cop.measured = balance.feet[j];
+    cop.sole = target.sole[j];
+    cop.sole_size = measured.feet[j].sole_size;
+    const Eigen::Vector3d turn = sole_tilt_[j] + cop_.update(j, dt(), target, cop);
+    if (turn.norm() > 1e-9) {
       compensated.sole[j].linear() =
-          Eigen::AngleAxisd(sole_tilt_[j].norm(), sole_tilt_[j].normalized()).toRotationMatrix() *
-          target.sole[j].linear();
+          Eigen::AngleAxisd(turn.norm(), turn.normalized()).toRotationMatrix() * target.sole[j].linear();
     }
   }
   return compensated;
@@ -335,14 +365,17 @@ const ControllerOutput& WalkingController::update(const MeasuredState& measured)
       current_.zmp_reference.head<2>() += cog_offset_;
     }
   }
-  BodyTarget commanded = keepInReach(compensateTilt(measured, compensateCompliance(current_)));
+  measured_soles_ = {measured.feet[0].sole_pose, measured.feet[1].sole_pose};
+  const BalanceState balance = evaluateBalance(measured.feet, config_.balance);
+  cop_.measureCom(measuredCom(measured, balance), dt());
+  BodyTarget commanded = keepInReach(compensateTilt(measured, balance, compensateCompliance(current_)));
   BodyIkResult ik = solveIkWithinLimits(commanded);
   landing_.apply(dt(), commanded, {measured.feet[0].sole_pose, measured.feet[1].sole_pose}, measured.joints, body_,
                  config_.ik, &ik);
   output_.target = current_;
   output_.ik_ok = ik.ok();
   if (ik.ok()) output_.joints = {ik.legs[0].joints, ik.legs[1].joints};
-  output_.balance = evaluateBalance(measured.feet, config_.balance);
+  output_.balance = balance;
   return output_;
 }
 

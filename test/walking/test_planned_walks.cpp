@@ -8,7 +8,7 @@
 // - flat ground, 20 goals from jsk_footstep_planner's +-3 m goal grid (0.5 m, 8 headings), one after
 //   the other from where the last walk ended;
 // - fig6.yaml and fig9.yaml with Table IV's costs (the crossing on the metal frame);
-// - footholds at different heights (0.05 m and 0.10 m blocks on the way).
+// - footholds at different heights (stairs of 0.05 m and 0.10 m across the way).
 // PLANNED_WALKS_VERBOSE=1 prints every planned step's offset from the stance foot, the ticks the
 // leg IK failed, and every landing's error.
 #include "planner_scenes.hpp"
@@ -101,9 +101,10 @@ INSTANTIATE_TEST_SUITE_P(Paper, PlannedWorld, ::testing::Values("fig6", "fig9"))
 TEST(PlannedWalks, FootholdsAtDifferentHeights) {
   scenario::Scenario scene = planner_scenes::floorOnly(6.0, 3.0, 1.5, 0.0);
   scene.materials["board"].name = "board";
-  scene.objects.push_back(planner_scenes::box("low", "board", 0.8, 0.0, 0.5, 1.2, 0.05));
-  scene.objects.push_back(planner_scenes::box("high", "board", 1.5, 0.0, 0.5, 1.2, 0.10));
-  scene.objects.push_back(planner_scenes::box("low2", "board", 2.2, 0.0, 0.5, 1.2, 0.05));
+  // Stairs across the whole floor: 0.05 m, 0.10 m, 0.05 m, then the floor again.
+  scene.objects.push_back(planner_scenes::box("low", "board", 0.8, 0.0, 0.5, 3.0, 0.05));
+  scene.objects.push_back(planner_scenes::box("high", "board", 1.3, 0.0, 0.5, 3.0, 0.10));
+  scene.objects.push_back(planner_scenes::box("low2", "board", 1.8, 0.0, 0.5, 3.0, 0.05));
   WalkingRig rig(scene);
   ASSERT_TRUE(rig.standUp());
   pl::FootstepPlanner planner = chidoriPlanner();

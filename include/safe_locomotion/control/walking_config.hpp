@@ -5,6 +5,7 @@
 #include "safe_locomotion/control/balance_monitor.hpp"
 #include "safe_locomotion/control/body_ik.hpp"
 #include "safe_locomotion/control/gait_plan.hpp"
+#include "safe_locomotion/control/cop_stabilizer.hpp"
 #include "safe_locomotion/control/landing_feedback.hpp"
 #include "safe_locomotion/control/leg_kinematics.hpp"
 #include "safe_locomotion/control/preview_controller.hpp"
@@ -40,6 +41,7 @@ struct WalkingControllerConfig {
   IkOptions ik;
   ComplianceCompensation compliance;
   LandingFeedbackParameters landing;
+  CopStabilizerParameters cop;       ///< DCM feedback on the single-support sole's CoP (walking only)
   Eigen::Vector3d cog_in_waist{0.0, 0.0, -0.02};  ///< BodyModel::cog_in_waist [m]
 };
 

@@ -125,7 +125,9 @@ class WalkingController {
   /// The target with each sole moved down its z axis by leg_compliance times its planned load.
   BodyTarget compensateCompliance(const BodyTarget& target);
   /// The target with each loaded support sole turned by a PD law on the waist's measured lean.
-  BodyTarget compensateTilt(const MeasuredState& measured, const BodyTarget& target);
+  BodyTarget compensateTilt(const MeasuredState& measured, const BalanceState& balance, const BodyTarget& target);
+  /// The COM the measured soles and joints give, through the more loaded leg [m].
+  Eigen::Vector3d measuredCom(const MeasuredState& measured, const BalanceState& balance) const;
   /// Waist placement and both legs' IK for `target`, seeded with the last references.
   BodyIkResult solveIk(const BodyTarget& target) const;
   /// Lowers the target's COG as far as a leg needs to reach its sole (a long or downward step at
@@ -141,6 +143,9 @@ class WalkingController {
   GaitGenerator generator_;
   StanceMode stance_;
   LandingFeedback landing_;
+  CopStabilizer cop_;
+  std::array<Eigen::Isometry3d, 2> measured_soles_{Eigen::Isometry3d::Identity(), Eigen::Isometry3d::Identity()};
+  Eigen::Isometry3d estimate_from_target_{Eigen::Isometry3d::Identity()};  ///< of the walk in progress
   ControllerMode mode_{ControllerMode::kUninitialized};
   ControllerOutput output_;
   BodyTarget current_;

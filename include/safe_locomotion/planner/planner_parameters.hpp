@@ -33,7 +33,7 @@ struct PlannerParameters {
   double lattice_resolution{0.02};
   // --- footholds ---
   terrain::SupportParameters support;  ///< support tolerance, label confidence, unknown share and cost
-  double min_supported_fraction{0.9};  ///< share of the sole that must be supported (0, 1]
+  double min_supported_fraction{1.0};  ///< share of the sole that must be supported (0, 1]
   double max_tilt{0.26};               ///< [rad]
   double max_roughness{0.02};          ///< [m]
   /// A foothold keeps this far from anything higher than its own surface (a block's edge, debris),
