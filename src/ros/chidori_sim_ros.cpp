@@ -1,6 +1,7 @@
 // chidori_sim wiring: parameters, publishers, services and the paced stepping loop.
 #include "safe_locomotion/ros/chidori_sim_ros.hpp"
 
+#include "safe_locomotion/common/angles.hpp"
 #include "safe_locomotion/common/text_check.hpp"
 
 #include <geometry_msgs/TransformStamped.h>
@@ -258,14 +259,19 @@ void ChidoriSimRos::publishState() {
   joint_state_pub_.publish(joints);
 
   // With a hosted controller, odom -> base_link is its estimate and map -> odom the perfect
-  // localisation that puts base_link where the simulator has it; without one, odom is the truth.
+  // localisation that puts the feet where the simulator has them (footsteps are placed against the
+  // feet; the waist's estimate differs from its truth by what the legs' compliance hides from the
+  // encoders: 0.5 deg of yaw put a step 2 m away 17 mm off); without one, odom is the truth.
   const std::string& base = description_.hardware.root_link;
   const Eigen::Isometry3d truth = sim_->linkPose(base);
   if (!host_) {
     tf_broadcaster_.sendTransform(transformMsg(truth, odom_frame_, base, stamp));
   } else if (host_->host().estimate().valid) {
-    tf_broadcaster_.sendTransform(
-        transformMsg(truth * host_->host().estimate().base.inverse(), map_frame_, odom_frame_, stamp));
+    const auto& estimate = host_->host().estimate();
+    const Eigen::Isometry3d left = sim_->linkPose(description_.forceSensor(Leg::kLeft).sole_frame);
+    const Eigen::Isometry3d right = sim_->linkPose(description_.forceSensor(Leg::kRight).sole_frame);
+    tf_broadcaster_.sendTransform(transformMsg(
+        midFootFrame(left, right) * midFootFrame(estimate.sole[0], estimate.sole[1]).inverse(), map_frame_, odom_frame_, stamp));
   }
 }
 

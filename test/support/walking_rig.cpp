@@ -103,7 +103,12 @@ bool WalkingRig::walk(const std::vector<sc::Footstep>& steps, double timeout, co
 }
 
 Eigen::Isometry3d WalkingRig::odomFromMap() const {
-  return host_->estimate().base * sim_->linkPose(description_.hardware.root_link).inverse();
+  // From the soles, not the waist: footsteps are placed against the feet, and the waist's estimate
+  // differs from its truth in tilt and yaw by what the legs' compliance hides from the encoders
+  // (a 0.5 deg yaw there put a step 2 m away 17 mm off).
+  const std::array<Eigen::Isometry3d, 2>& estimated = host_->estimate().sole;
+  const std::array<Eigen::Isometry3d, 2> truth = trueSoles();
+  return midFootFrame(estimated[0], estimated[1]) * midFootFrame(truth[0], truth[1]).inverse();
 }
 
 std::array<Eigen::Isometry3d, 2> WalkingRig::trueSoles() const {
