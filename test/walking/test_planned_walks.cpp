@@ -1,6 +1,5 @@
-// The planner's own plans, walked. Not all pass yet (see the walk-every-plan issue): the whole set
-// is planned_walks_check (scripts/soak --planned); test_walking_planned, in the test suite, runs the
-// Fig. 6 crossing, which does: the footstep planner (config/chidori_footsteps.yaml, the same
+// The planner's own plans, walked (scripts/soak --planned runs them over noise seeds): the footstep
+// planner (config/chidori_footsteps.yaml, the same
 // step envelope the controller checks) plans on the scenario's terrain with every cost known, and
 // the controller host walks the whole plan in simulation, planned on the map and walked in odom
 // through chidori_sim's perfect localisation. No fall, every landing within 2 cm of its footstep
@@ -123,9 +122,5 @@ TEST(PlannedWalks, FootholdsAtDifferentHeights) {
 
 int main(int argc, char** argv) {
   ::testing::InitGoogleTest(&argc, argv);
-#ifdef PLANNED_WALKS_PASSING_ONLY
-  // test_walking_planned (in scripts/test): the cases that walk today; planned_walks_check runs all.
-  ::testing::GTEST_FLAG(filter) = "Paper/PlannedWorld.*/0";
-#endif
   return RUN_ALL_TESTS();
 }
