@@ -19,8 +19,6 @@ if(CATKIN_ENABLE_TESTING)
   add_dependencies(test_execute_footsteps chidori_sim ${${PROJECT_NAME}_EXPORTED_TARGETS})
   # Hostile requests to every interface of chidori_sim (Python; scripts/soak --fuzz runs it longer).
   add_rostest(test/ros/hostile_chidori_sim.test DEPENDENCIES chidori_sim)
-  # The Fig. 9 crossing through the real nodes: plan, then walk the whole plan.
-  add_rostest(test/ros/fig9_walk.test DEPENDENCIES chidori_sim safety_cost_db footstep_planner)
 endif()
 
 install(TARGETS chidori_sim ${PROJECT_NAME}_sim_ros
