@@ -188,12 +188,20 @@ double peakRssMb() {
 }  // namespace
 
 int main(int argc, char** argv) {
-  const std::string model_file = argc > 1 ? argv[1] : "config/chidori_footsteps.yaml";
-  const int repetitions = argc > 2 ? std::max(1, std::atoi(argv[2])) : 21;  // warm replans
-  const double slow_limit = argc > 3 ? std::atof(argv[3]) : 30.0;
-  const std::string parameter_file = argc > 4 ? argv[4] : "config/footstep_planner.yaml";
-  const int grid_stride = argc > 5 ? std::max(1, std::atoi(argv[5])) : 1;  // 1: the whole goal grid
-  const int cold = argc > 6 ? std::max(1, std::atoi(argv[6])) : 5;         // fresh planners per figure
+  // `--full`: the whole goal grid (1352 goals, several minutes); by default every 28th (49 goals).
+  std::vector<std::string> args;
+  bool full_grid = false;
+  for (int i = 1; i < argc; ++i) {
+    if (std::string(argv[i]) == "--full") full_grid = true;
+    else args.emplace_back(argv[i]);
+  }
+  const auto arg = [&](std::size_t i) { return i < args.size() ? args[i].c_str() : nullptr; };
+  const std::string model_file = arg(0) ? arg(0) : "config/chidori_footsteps.yaml";
+  const int repetitions = arg(1) ? std::max(1, std::atoi(arg(1))) : 5;  // warm replans
+  const double slow_limit = arg(2) ? std::atof(arg(2)) : 30.0;
+  const std::string parameter_file = arg(3) ? arg(3) : "config/footstep_planner.yaml";
+  const int grid_stride = full_grid ? 1 : (arg(4) ? std::max(1, std::atoi(arg(4))) : 28);  // 1: the whole goal grid
+  const int cold = arg(5) ? std::max(1, std::atoi(arg(5))) : 3;  // fresh planners per figure
   const FootstepModel model = loadFootstepModel(model_file);
   const PlannerParameters defaults = loadPlannerParameters(parameter_file);
 
@@ -271,8 +279,39 @@ int main(int argc, char** argv) {
     }
     cost_change_ms = median(cost_ms);
     map_change_ms = median(map_ms);
-    std::printf("fig6 replan after a material's cost changed: %s, %.1f ms; after a map change near the robot: %s, "
-                "%.1f ms\n", statusName(cost_change.status), cost_change_ms, statusName(map_change.status), map_change_ms);
+    std::printf("fig6 replan after a material's cost changed: %s, %.1f ms, cost %.2f, heuristic %s; after a map change "
+                "near the robot: %s, %.1f ms, cost %.2f, heuristic %s\n",
+                statusName(cost_change.status), cost_change_ms, cost_change.statistics.path_cost,
+                cost_change.statistics.heuristic_kept ? "kept" : "rebuilt", statusName(map_change.status), map_change_ms,
+                map_change.statistics.path_cost, map_change.statistics.heuristic_kept ? "kept" : "rebuilt");
+  }
+
+  // A request whose goal is the start stance (cold), and a new goal on a map planned before.
+  double at_goal_ms = 0.0, new_goal_ms = 0.0;
+  PlanResult new_goal;
+  {
+    std::vector<double> at_ms, goal_ms;
+    PlanRequest at_goal = fig6_request;
+    at_goal.goal = {0.5 * (fig6_request.start_left.x + fig6_request.start_right.x),
+                    0.5 * (fig6_request.start_left.y + fig6_request.start_right.y), fig6_request.start_left.yaw};
+    PlanRequest other_goal = fig6_request;
+    other_goal.goal.y += 0.5;
+    for (int i = 0; i < cold; ++i) {
+      FootstepPlanner fresh(model, ours);
+      Clock::time_point t = Clock::now();
+      const PlanResult r = fresh.plan(fig6_map, fig6_costs, at_goal);
+      at_ms.push_back(msSince(t));
+      if (r.status != PlanStatus::kOk || !r.full_plan.empty()) std::printf("at-goal request: %s\n", r.message.c_str());
+      FootstepPlanner planner(model, ours);
+      planner.plan(fig6_map, fig6_costs, fig6_request);
+      t = Clock::now();
+      new_goal = planner.plan(fig6_map, fig6_costs, other_goal);
+      goal_ms.push_back(msSince(t));
+    }
+    at_goal_ms = median(at_ms);
+    new_goal_ms = median(goal_ms);
+    std::printf("fig6 request at the start stance (cold): %.2f ms; a new goal 0.5 m aside on the planned map: %s, %.1f ms\n",
+                at_goal_ms, statusName(new_goal.status), new_goal_ms);
   }
 
   const scenario::Scenario large = planner_scenes::largeMap(64, 7);
@@ -346,7 +385,8 @@ int main(int argc, char** argv) {
               "fig6_file_safety_steps=%zu jsk_grid_plans=%d jsk_grid_cold_median_ms=%.1f jsk_grid_cold_p90_ms=%.1f "
               "jsk_grid_cold_max_ms=%.1f jsk_grid_timeouts=%d jsk_grid_errors=%d jsk_grid_median_steps=%.0f "
               "fig6_grid_cold_median_ms=%.1f fig6_grid_cold_p90_ms=%.1f fig6_grid_timeouts=%d fig6_grid_errors=%d "
-              "grid_limit_violations=%d grid_cost_mismatches=%d peak_rss_mb=%.1f\n",
+              "grid_limit_violations=%d grid_cost_mismatches=%d grid_heading_off=%d grid_worst_bound=%.3f at_goal_cold_ms=%.3f "
+              "new_goal_replan_ms=%.1f peak_rss_mb=%.1f\n",
               m_safety.median_ms, m_nosafety.median_ms, ratio, m_safety.warm_ms, m_nosafety.warm_ms, m_paper.median_ms,
               m_paper_off.median_ms, m_step.median_ms, m_safety.last.full_plan.size(),
               m_safety.last.statistics.expansions, m_safety.median_ms, m_safety.last.statistics.lattice_settled,
@@ -359,6 +399,7 @@ int main(int argc, char** argv) {
               jsk.cold_ms.empty() ? 0.0 : *std::max_element(jsk.cold_ms.begin(), jsk.cold_ms.end()), jsk.timeouts,
               jsk.errors, median(jsk.steps), median(fig6_grid.cold_ms), percentile(fig6_grid.cold_ms, 0.9),
               fig6_grid.timeouts, fig6_grid.errors, jsk.limit_violations + fig6_grid.limit_violations,
-              jsk.cost_mismatches + fig6_grid.cost_mismatches, peakRssMb());
+              jsk.cost_mismatches + fig6_grid.cost_mismatches, jsk.heading_off + fig6_grid.heading_off,
+              std::max(jsk.worst_bound, fig6_grid.worst_bound), at_goal_ms, new_goal_ms, peakRssMb());
   return 0;
 }

@@ -3,6 +3,7 @@ add_library(${PROJECT_NAME}_planner
   src/planner/footstep_graph.cpp
   src/planner/footstep_model.cpp
   src/planner/footstep_planner.cpp
+  src/planner/heuristic_reuse.cpp
   src/planner/heuristics.cpp
   src/planner/lattice_successors.cpp
   src/planner/planner_parameters.cpp

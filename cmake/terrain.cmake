@@ -5,6 +5,7 @@ add_library(${PROJECT_NAME}_terrain
   src/terrain/sole_evaluator.cpp
   src/terrain/sole_footprint.cpp
   src/terrain/swing_corridor.cpp
+  src/terrain/terrain_change.cpp
   src/terrain/terrain_fusion.cpp
   src/terrain/terrain_map.cpp
 )
@@ -18,6 +19,6 @@ install(TARGETS ${PROJECT_NAME}_terrain
 
 if(CATKIN_ENABLE_TESTING)
   catkin_add_gtest(test_terrain test/terrain/test_terrain_map.cpp test/terrain/test_sole_evaluator.cpp
-    test/terrain/test_terrain_fusion.cpp)
+    test/terrain/test_terrain_change.cpp test/terrain/test_terrain_fusion.cpp)
   target_link_libraries(test_terrain ${PROJECT_NAME}_terrain)
 endif()

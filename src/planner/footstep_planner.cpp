@@ -233,6 +233,7 @@ PlanResult FootstepPlanner::plan(const terrain::TerrainMap& map, const terrain::
       return dijkstra_.build(graph, goal, {request.start_left, request.start_right},
                              0.5 * time_limit - seconds(Clock::now() - start_time), interrupted);
     });
+    stats.heuristic_kept = dijkstra_.keptAcrossChange();
     if (!built || cancelled || past_deadline) {
       // Nothing to search with yet (or no time left to): cancelled, or out of time.
       result.status = cancelled ? PlanStatus::kPreempted : PlanStatus::kTimeout;

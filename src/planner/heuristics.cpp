@@ -133,6 +133,8 @@ bool DijkstraHeuristic::buildLevels(FootstepGraph& graph, const StopCheck& stop)
   buildCoarseSteps(graph);
   levels_graph_ = &graph;
   levels_stamp_ = graph.terrainStamp();
+  snapshot_.take(map);
+  levels_costs_ = graph.costEntries();
   return true;
 }
 
@@ -414,7 +416,16 @@ void DijkstraHeuristic::extendTo(FootstepGraph& graph, float key, double time_bu
 bool DijkstraHeuristic::build(FootstepGraph& graph, const GoalStance& goal, const std::array<FootPose2D, 2>& start,
                               double lattice_time_budget, const StopCheck& stop) {
   const auto started = std::chrono::steady_clock::now();
-  const bool fresh_levels = levels_graph_ != &graph || levels_stamp_ != graph.terrainStamp();
+  bool fresh_levels = levels_graph_ != &graph || levels_stamp_ != graph.terrainStamp();
+  kept_ = false;
+  if (fresh_levels && boundsStillHold(graph)) {
+    // A new map version or cost table that made nothing cheaper: every value stays a lower bound.
+    levels_stamp_ = graph.terrainStamp();
+    snapshot_.take(*graph.map());
+    levels_costs_ = graph.costEntries();
+    fresh_levels = false;
+    kept_ = true;
+  }
   if (fresh_levels && !buildLevels(graph, stop)) return false;
   lattice_time_budget -= std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
   const bool lattice = graph.parameters().lattice_resolution > 0.0;

@@ -245,3 +245,97 @@ TEST(PlannerOptimality, LatticeBoundCutShortStaysBelowTheCompleteOneAndResumes) 
   EXPECT_GE(checked, 3);
   RecordProperty("steps_below_complete_bound", lower);
 }
+
+TEST(PlannerOptimality, BoundsKeptAfterACostRoseAndRebuiltAfterOneFellStayOptimal) {
+  // A raised cost keeps the heuristic (every bound stays below the new cost-to-go); a lowered or
+  // forgotten one rebuilds it. Either way the replan costs what the exhaustive search finds.
+  const FootstepModel model = smallModel();
+  int kept = 0, compared = 0;
+  for (std::uint64_t seed : {1u, 2u, 3u, 4u}) {
+    const scenario::Scenario scene = smallMap(seed);
+    const terrain::TerrainMap map = terrain::rasterizeScenario(scene);
+    const PlanRequest request = requestFor(scene, model);
+    PlannerParameters p;
+    p.heading_count = 18;
+    p.time_limit = 30.0;
+    p.max_expansions = 5000000;
+    p.obstacle_margin = 0.0;
+    FootstepPlanner planner(model, p);
+    terrain::SafetyCostTable costs = smallCosts();
+    const PlanResult first = planner.plan(map, costs, request);
+    if (first.status != PlanStatus::kOk) continue;
+    const auto replan = [&](const terrain::SafetyCostTable& table, bool expect_kept, const std::string& what) {
+      const PlanResult r = planner.plan(map, table, request);
+      const std::string name = "seed " + std::to_string(seed) + ", " + what;
+      EXPECT_EQ(r.statistics.heuristic_kept, expect_kept) << name;
+      FootstepGraph reference_graph(model, p);
+      std::size_t settled = 0;
+      const double optimum = exhaustiveDijkstra(reference_graph, map, table, request, &settled);
+      if (std::isinf(optimum)) {
+        EXPECT_NE(r.status, PlanStatus::kOk) << name;
+        return;
+      }
+      ASSERT_EQ(r.status, PlanStatus::kOk) << name << ": " << describe(r);
+      EXPECT_NEAR(r.statistics.path_cost, optimum, 1e-6) << name;
+      expectValidPlan(r, request, model, p, map, table, name);
+      kept += r.statistics.heuristic_kept;
+      ++compared;
+    };
+    costs.set("floor", 0.9);  // every step on the floor costs more
+    costs.set("metal_frame", 1.5);
+    replan(costs, true, "floor and metal frame raised");
+    costs.set("sponge", 0.3);
+    replan(costs, false, "sponge lowered");
+    costs.erase("board");
+    replan(costs, false, "board forgotten");
+  }
+  EXPECT_GE(compared, 9);
+  EXPECT_GE(kept, 3);
+}
+
+TEST(PlannerOptimality, BoundsKeptAfterAFloorChangeNearTheStartRebuiltNearAFoothold) {
+  // Fig. 6: a 0.2 m patch of free floor beside the start raised by 1 cm (a new cloud) keeps the
+  // heuristic, the pit filled in beside the metal frame rebuilds it; each replan costs what a fresh
+  // planner finds on the new map.
+  const FootstepModel model = chidori();
+  const scenario::Scenario scene = planner_scenes::fig6();
+  const terrain::TerrainMap map = terrain::rasterizeScenario(scene, terrain::RasterOptions{0.02, 0.2});
+  const terrain::SafetyCostTable costs = planner_scenes::fig6Costs();
+  const PlanRequest request = requestFor(scene, model);
+  PlannerParameters p;
+  p.time_limit = 30.0;
+  FootstepPlanner planner(model, p);
+  ASSERT_EQ(planner.plan(map, costs, request).status, PlanStatus::kOk);
+  const auto edit = [](terrain::TerrainMap m, double x, double y, int cells, float dz, const std::string& label) {
+    int cx, cy;
+    m.cellAt(x, y, &cx, &cy);
+    const terrain::LabelId id = label.empty() ? terrain::kNoLabel : m.labelId(label);
+    for (int iy = cy; iy < cy + cells; ++iy) {
+      for (int ix = cx; ix < cx + cells; ++ix) {
+        m.height()[m.index(ix, iy)] += dz;
+        if (id != terrain::kNoLabel) m.label()[m.index(ix, iy)] = id;
+      }
+    }
+    m.touch();
+    return m;
+  };
+  const auto replan = [&](const terrain::TerrainMap& edited, bool expect_kept, const std::string& name) {
+    const PlanResult r = planner.plan(edited, costs, request);
+    FootstepPlanner fresh(model, p);
+    const PlanResult reference = fresh.plan(edited, costs, request);
+    EXPECT_EQ(r.statistics.heuristic_kept, expect_kept) << name;
+    EXPECT_EQ(r.status, PlanStatus::kOk) << name << ": " << describe(r);
+    EXPECT_EQ(reference.status, PlanStatus::kOk) << name;
+    if (r.status == PlanStatus::kOk && reference.status == PlanStatus::kOk) {
+      EXPECT_NEAR(r.statistics.path_cost, reference.statistics.path_cost, 1e-6) << name;
+      expectValidPlan(r, request, model, p, edited, costs, name);
+    }
+    return r;
+  };
+  const terrain::TerrainMap raised = edit(map, -0.3, 0.3, 10, 0.01f, "");
+  const PlanResult near_start = replan(raised, true, "floor patch beside the start");
+  // The pit between the floor and the metal frame filled up to the floor: a cheaper crossing.
+  const terrain::TerrainMap filled = edit(map, 1.1, 0.3, 15, 0.0f, "floor");
+  const PlanResult bridged = replan(filled, false, "pit filled beside the metal frame");
+  EXPECT_LE(bridged.statistics.path_cost, near_start.statistics.path_cost + 1e-6);
+}

@@ -156,6 +156,8 @@ class FootstepGraph {
   const FootstepModel& model() const { return model_; }
   const PlannerParameters& parameters() const { return parameters_; }
   const terrain::TerrainMap* map() const { return map_; }
+  /// The cost table of the last setTerrain (label -> cost).
+  const std::map<std::string, double>& costEntries() const { return cached_costs_; }
   /// Radius of the circle around the sole rectangle [m].
   double soleCircumradius() const { return 0.5 * std::hypot(model_.sole.length, model_.sole.width); }
 

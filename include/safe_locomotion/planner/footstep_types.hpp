@@ -69,6 +69,7 @@ struct PlanStatistics {
   std::uint32_t lattice_settled{0};   ///< nodes the heuristic's lattice search has settled for this goal so far
   double path_cost{0.0};              ///< g of the goal (or best) node, Eq. 9 [-]
   double suboptimality_bound{1.0};    ///< cost <= bound * optimal; infinity when no bound is known
+  bool heuristic_kept{false};         ///< the heuristic's bounds survived a terrain change (nothing became cheaper)
   std::string heuristic;              ///< heuristic mode
   double time_total{0.0};             ///< [s]
   double time_terrain{0.0};           ///< sole geometry queries [s]

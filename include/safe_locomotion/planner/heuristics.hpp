@@ -31,11 +31,14 @@
 #pragma once
 
 #include "safe_locomotion/planner/footstep_graph.hpp"
+#include "safe_locomotion/terrain/terrain_change.hpp"
 
 #include <algorithm>
 #include <array>
 #include <functional>
 #include <limits>
+#include <map>
+#include <string>
 #include <utility>
 #include <vector>
 
@@ -129,6 +132,9 @@ class DijkstraHeuristic {
   std::size_t latticeNodeCount() const { return lattice_to_go_.size(); }
   /// True when the last build() reused the cost-to-go of the previous one (same terrain and goal).
   bool reused() const { return reused_; }
+  /// True when the last build() kept the previous bounds across a terrain change (a new map version
+  /// or cost table) that made nothing cheaper (heuristic_reuse.cpp).
+  bool keptAcrossChange() const { return kept_; }
 
  private:
   /// A coarse lattice step: cell offsets and the target heading group.
@@ -148,6 +154,10 @@ class DijkstraHeuristic {
   }
   /// False when `stop` interrupted it (the levels are then marked stale).
   bool buildLevels(FootstepGraph& graph, const StopCheck& stop);
+  /// True when every bound of the last build is still a lower bound on the graph's current terrain:
+  /// the costs only rose, and every map cell whose change a sole there could see held a bound at the
+  /// least possible landing cost (1) and no unusable heading (heuristic_reuse.cpp).
+  bool boundsStillHold(const FootstepGraph& graph) const;
   /// hs of a lattice node: the larger of its cell's bound and its heading's turning bound [-].
   float startBound(std::size_t node) const {
     const std::size_t cells = static_cast<std::size_t>(lsize_x_) * static_cast<std::size_t>(lsize_y_);
@@ -171,6 +181,9 @@ class DijkstraHeuristic {
 
   static constexpr int kLevels = 4;  ///< cost levels per coarse cell
   std::uint64_t levels_stamp_{0};
+  terrain::TerrainSnapshot snapshot_;            ///< the map the bounds were built on (or last kept for)
+  std::map<std::string, double> levels_costs_;   ///< and its cost table
+  bool kept_{false};
   const FootstepGraph* levels_graph_{nullptr};
   int m_{5};                         ///< fine cells per coarse cell edge
   double fine_resolution_{0.02};

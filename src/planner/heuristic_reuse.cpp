@@ -1,0 +1,77 @@
+// When the heuristic survives a terrain change. Costs only rise (an ascertainment raising a
+// material, a known cost where the unknown one was planned with) or the map changes only where
+// every bound is already the least landing cost there is (1: a step on a free foothold): then no
+// real cost-to-go can have dropped below a stored bound, and the search stays optimal on the new
+// terrain with the old values (admissible; the forward A* reopens nodes where they are no longer
+// exact). Anything else (a label forgotten, a cheaper cost, a change near a costly or unusable cell
+// or near the goal feet) rebuilds.
+#include "safe_locomotion/planner/heuristics.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace safe_locomotion::planner {
+
+bool DijkstraHeuristic::boundsStillHold(const FootstepGraph& graph) const {
+  if (levels_graph_ != &graph || graph.map() == nullptr) return false;
+  const terrain::TerrainMap& map = *graph.map();
+  const PlannerParameters& p = graph.parameters();
+  if (!terrain::costsOnlyRose(levels_costs_, graph.costEntries(), p.support.unknown_cost)) return false;
+  std::vector<std::size_t> changed;
+  if (!snapshot_.changedCells(map, &changed)) return false;
+  if (changed.empty()) return true;
+  if (map.sizeX() != fine_x_ || map.sizeY() != fine_y_) return false;
+  // Every cell whose sole window (grown by the obstacle margin) covers a changed cell: the changed
+  // cells dilated by that radius, along the rows and then along the columns.
+  const int r = static_cast<int>(std::ceil((graph.soleCircumradius() + p.obstacle_margin) / fine_resolution_)) + 1;
+  std::vector<std::uint8_t> rows(map.cellCount(), 0), seen(map.cellCount(), 0);
+  std::vector<std::size_t> row_cells;
+  for (const std::size_t i : changed) {
+    const int ix = static_cast<int>(i % static_cast<std::size_t>(fine_x_));
+    const int iy = static_cast<int>(i / static_cast<std::size_t>(fine_x_));
+    for (int x = std::max(0, ix - r); x <= std::min(fine_x_ - 1, ix + r); ++x) {
+      const std::size_t j = map.index(x, iy);
+      if (!rows[j]) row_cells.push_back(j);
+      rows[j] = 1;
+    }
+  }
+  const bool lattice = !lattice_to_go_.empty() || !cell_landing_.empty();
+  const auto holds = [&](int ix, int iy) {
+    const std::size_t fine = map.index(ix, iy);
+    const std::uint8_t level = fine_level_[fine];
+    if (level == 255) return false;  // no landing before: one may be possible now
+    const std::size_t coarse = static_cast<std::size_t>(iy / m_) * static_cast<std::size_t>(size_x_) +
+                               static_cast<std::size_t>(ix / m_);
+    if (level_cost_[coarse * kLevels + level] != 0.0f) return false;
+    if (!lattice) return true;
+    const std::size_t cell = static_cast<std::size_t>(iy / lm_) * static_cast<std::size_t>(lsize_x_) +
+                             static_cast<std::size_t>(ix / lm_);
+    if (cell_landing_[cell] != 1.0f) return false;
+    if (group_block_[cell] == kNoBlock) return true;
+    // Headings evaluated on the old terrain (not yet evaluated ones will be on the new one).
+    const float* groups = &group_landing_[group_block_[cell] * static_cast<std::size_t>(group_count_)];
+    for (int g = 0; g < group_count_; ++g) {
+      if (!std::isnan(groups[g]) && groups[g] != 1.0f) return false;
+    }
+    return true;
+  };
+  for (const std::size_t i : row_cells) {
+    const int ix = static_cast<int>(i % static_cast<std::size_t>(fine_x_));
+    const int iy = static_cast<int>(i / static_cast<std::size_t>(fine_x_));
+    for (int y = std::max(0, iy - r); y <= std::min(fine_y_ - 1, iy + r); ++y) {
+      const std::size_t j = map.index(ix, y);
+      if (seen[j]) continue;
+      seen[j] = 1;
+      if (!holds(ix, y)) return false;
+    }
+  }
+  // The closing step's cost (the seeds of the lattice search) is that of the goal feet's footholds.
+  if (have_goal_) {
+    for (const LatticeState& target : last_goal_.snapped) {
+      if (map.contains(target.ix, target.iy) && seen[map.index(target.ix, target.iy)]) return false;
+    }
+  }
+  return true;
+}
+
+}  // namespace safe_locomotion::planner
