@@ -248,7 +248,12 @@ PlanResult FootstepPlanner::plan(const terrain::TerrainMap& map, const terrain::
   open_.clear();
   node_index_.clear();
   const auto heap_less = [](const OpenEntry& a, const OpenEntry& b) { return a.f > b.f || (a.f == b.f && a.g < b.g); };
-  const double epsilon = parameters_.heuristic_weight;
+  // A heuristic kept across a change may lie below the new cost-to-go: weighted, so that A* does
+  // not expand every plan that was optimal before (the bound reported with it).
+  const bool stale = parameters_.heuristic == HeuristicMode::kDijkstra && dijkstra_.stale();
+  const double epsilon = stale ? std::max(parameters_.heuristic_weight, parameters_.stale_heuristic_weight)
+                               : parameters_.heuristic_weight;
+  if (parameters_.heuristic == HeuristicMode::kDijkstra) stats.suboptimality_bound = epsilon;
   start_feet_[0] = request.start_left;
   start_feet_[1] = request.start_right;
   const FootPose2D* start_feet = start_feet_;

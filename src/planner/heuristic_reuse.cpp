@@ -12,13 +12,15 @@
 
 namespace safe_locomotion::planner {
 
-bool DijkstraHeuristic::boundsStillHold(const FootstepGraph& graph) const {
+bool DijkstraHeuristic::boundsStillHold(const FootstepGraph& graph, bool* altered) const {
+  *altered = true;
   if (levels_graph_ != &graph || graph.map() == nullptr) return false;
   const terrain::TerrainMap& map = *graph.map();
   const PlannerParameters& p = graph.parameters();
   if (!terrain::costsOnlyRose(levels_costs_, graph.costEntries(), p.support.unknown_cost)) return false;
   std::vector<std::size_t> changed;
   if (!snapshot_.changedCells(map, &changed)) return false;
+  *altered = !changed.empty() || levels_costs_ != graph.costEntries();
   if (changed.empty()) return true;
   if (map.sizeX() != fine_x_ || map.sizeY() != fine_y_) return false;
   // Every cell whose sole window (grown by the obstacle margin) covers a changed cell: the changed

@@ -418,14 +418,17 @@ bool DijkstraHeuristic::build(FootstepGraph& graph, const GoalStance& goal, cons
   const auto started = std::chrono::steady_clock::now();
   bool fresh_levels = levels_graph_ != &graph || levels_stamp_ != graph.terrainStamp();
   kept_ = false;
-  if (fresh_levels && boundsStillHold(graph)) {
+  bool altered = false;
+  if (fresh_levels && boundsStillHold(graph, &altered)) {
     // A new map version or cost table that made nothing cheaper: every value stays a lower bound.
     levels_stamp_ = graph.terrainStamp();
     snapshot_.take(*graph.map());
     levels_costs_ = graph.costEntries();
     fresh_levels = false;
     kept_ = true;
+    stale_ = stale_ || altered;
   }
+  if (fresh_levels) stale_ = false;
   if (fresh_levels && !buildLevels(graph, stop)) return false;
   lattice_time_budget -= std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
   const bool lattice = graph.parameters().lattice_resolution > 0.0;

@@ -32,6 +32,9 @@ std::string validate(const PlannerParameters& p) {
   const auto finite = [](double v) { return std::isfinite(v); };
   if (!finite(p.safety_weight) || p.safety_weight < 0.0) return "safety_weight must be finite and >= 0";
   if (!finite(p.heuristic_weight) || p.heuristic_weight < 1.0) return "heuristic_weight must be finite and >= 1";
+  if (!finite(p.stale_heuristic_weight) || p.stale_heuristic_weight < 1.0 || p.stale_heuristic_weight > 2.0) {
+    return "stale_heuristic_weight must be in [1, 2]";
+  }
   if (!finite(p.max_safety_cost) || p.max_safety_cost < 0.0) return "max_safety_cost must be finite and >= 0";
   if (!finite(p.heuristic_resolution) || p.heuristic_resolution < 0.02 || p.heuristic_resolution > 1.0) {
     return "heuristic_resolution must be in [0.02, 1] [m]";
@@ -75,6 +78,7 @@ PlannerParameters parsePlannerParameters(const std::string& yaml_text, const std
     throw std::runtime_error(source_name + ": heuristic '" + heuristic + "' is not one of dijkstra, paper, step, none");
   }
   read("heuristic_weight", &p.heuristic_weight);
+  read("stale_heuristic_weight", &p.stale_heuristic_weight);
   read("max_safety_cost", &p.max_safety_cost);
   read("heuristic_resolution", &p.heuristic_resolution);
   read("lattice_resolution", &p.lattice_resolution);

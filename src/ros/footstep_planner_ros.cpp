@@ -162,6 +162,7 @@ bool FootstepPlannerRos::loadPlannerParams(planner::PlannerParameters* p) {
   param("safety_weight", p->safety_weight, d.safety_weight);
   param<std::string>("heuristic", heuristic, planner::heuristicName(d.heuristic));
   param("heuristic_weight", p->heuristic_weight, d.heuristic_weight);
+  param("stale_heuristic_weight", p->stale_heuristic_weight, d.stale_heuristic_weight);
   param("max_safety_cost", p->max_safety_cost, d.max_safety_cost);
   param("heuristic_resolution", p->heuristic_resolution, d.heuristic_resolution);
   param("lattice_resolution", p->lattice_resolution, d.lattice_resolution);

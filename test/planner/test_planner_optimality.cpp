@@ -248,9 +248,11 @@ TEST(PlannerOptimality, LatticeBoundCutShortStaysBelowTheCompleteOneAndResumes) 
 
 TEST(PlannerOptimality, BoundsKeptAfterACostRoseAndRebuiltAfterOneFellStayOptimal) {
   // A raised cost keeps the heuristic (every bound stays below the new cost-to-go); a lowered or
-  // forgotten one rebuilds it. Either way the replan costs what the exhaustive search finds.
+  // forgotten one rebuilds it. Either way the replan costs what the exhaustive search finds, or at
+  // most the reported bound (stale_heuristic_weight) times that while the kept values are stale.
   const FootstepModel model = smallModel();
   int kept = 0, compared = 0;
+  for (const double stale_weight : {1.0, 1.05}) {
   for (std::uint64_t seed : {1u, 2u, 3u, 4u}) {
     const scenario::Scenario scene = smallMap(seed);
     const terrain::TerrainMap map = terrain::rasterizeScenario(scene);
@@ -260,14 +262,18 @@ TEST(PlannerOptimality, BoundsKeptAfterACostRoseAndRebuiltAfterOneFellStayOptima
     p.time_limit = 30.0;
     p.max_expansions = 5000000;
     p.obstacle_margin = 0.0;
+    p.stale_heuristic_weight = stale_weight;
     FootstepPlanner planner(model, p);
     terrain::SafetyCostTable costs = smallCosts();
     const PlanResult first = planner.plan(map, costs, request);
     if (first.status != PlanStatus::kOk) continue;
     const auto replan = [&](const terrain::SafetyCostTable& table, bool expect_kept, const std::string& what) {
       const PlanResult r = planner.plan(map, table, request);
-      const std::string name = "seed " + std::to_string(seed) + ", " + what;
+      const std::string name = "seed " + std::to_string(seed) + ", stale weight " + std::to_string(stale_weight) +
+                               ", " + what;
       EXPECT_EQ(r.statistics.heuristic_kept, expect_kept) << name;
+      const double bound = expect_kept ? stale_weight : 1.0;
+      EXPECT_DOUBLE_EQ(r.statistics.suboptimality_bound, bound) << name;
       FootstepGraph reference_graph(model, p);
       std::size_t settled = 0;
       const double optimum = exhaustiveDijkstra(reference_graph, map, table, request, &settled);
@@ -276,7 +282,8 @@ TEST(PlannerOptimality, BoundsKeptAfterACostRoseAndRebuiltAfterOneFellStayOptima
         return;
       }
       ASSERT_EQ(r.status, PlanStatus::kOk) << name << ": " << describe(r);
-      EXPECT_NEAR(r.statistics.path_cost, optimum, 1e-6) << name;
+      EXPECT_GE(r.statistics.path_cost, optimum - 1e-6) << name;
+      EXPECT_LE(r.statistics.path_cost, bound * optimum + 1e-6) << name;
       expectValidPlan(r, request, model, p, map, table, name);
       kept += r.statistics.heuristic_kept;
       ++compared;
@@ -289,14 +296,15 @@ TEST(PlannerOptimality, BoundsKeptAfterACostRoseAndRebuiltAfterOneFellStayOptima
     costs.erase("board");
     replan(costs, false, "board forgotten");
   }
-  EXPECT_GE(compared, 9);
-  EXPECT_GE(kept, 3);
+  }
+  EXPECT_GE(compared, 18);
+  EXPECT_GE(kept, 6);
 }
 
 TEST(PlannerOptimality, BoundsKeptAfterAFloorChangeNearTheStartRebuiltNearAFoothold) {
   // Fig. 6: a 0.2 m patch of free floor beside the start raised by 1 cm (a new cloud) keeps the
   // heuristic, the pit filled in beside the metal frame rebuilds it; each replan costs what a fresh
-  // planner finds on the new map.
+  // (optimal) planner finds on the new map, within the reported bound.
   const FootstepModel model = chidori();
   const scenario::Scenario scene = planner_scenes::fig6();
   const terrain::TerrainMap map = terrain::rasterizeScenario(scene, terrain::RasterOptions{0.02, 0.2});
@@ -324,10 +332,13 @@ TEST(PlannerOptimality, BoundsKeptAfterAFloorChangeNearTheStartRebuiltNearAFooth
     FootstepPlanner fresh(model, p);
     const PlanResult reference = fresh.plan(edited, costs, request);
     EXPECT_EQ(r.statistics.heuristic_kept, expect_kept) << name;
+    EXPECT_DOUBLE_EQ(r.statistics.suboptimality_bound, expect_kept ? p.stale_heuristic_weight : 1.0) << name;
     EXPECT_EQ(r.status, PlanStatus::kOk) << name << ": " << describe(r);
     EXPECT_EQ(reference.status, PlanStatus::kOk) << name;
     if (r.status == PlanStatus::kOk && reference.status == PlanStatus::kOk) {
-      EXPECT_NEAR(r.statistics.path_cost, reference.statistics.path_cost, 1e-6) << name;
+      EXPECT_GE(r.statistics.path_cost, reference.statistics.path_cost - 1e-6) << name;
+      EXPECT_LE(r.statistics.path_cost, r.statistics.suboptimality_bound * reference.statistics.path_cost + 1e-6)
+          << name;
       expectValidPlan(r, request, model, p, edited, costs, name);
     }
     return r;

@@ -135,6 +135,9 @@ class DijkstraHeuristic {
   /// True when the last build() kept the previous bounds across a terrain change (a new map version
   /// or cost table) that made nothing cheaper (heuristic_reuse.cpp).
   bool keptAcrossChange() const { return kept_; }
+  /// True while the values were kept across a terrain change that altered the map or the costs:
+  /// still lower bounds, but no longer exact where something rose (until the next rebuild).
+  bool stale() const { return stale_; }
 
  private:
   /// A coarse lattice step: cell offsets and the target heading group.
@@ -157,7 +160,8 @@ class DijkstraHeuristic {
   /// True when every bound of the last build is still a lower bound on the graph's current terrain:
   /// the costs only rose, and every map cell whose change a sole there could see held a bound at the
   /// least possible landing cost (1) and no unusable heading (heuristic_reuse.cpp).
-  bool boundsStillHold(const FootstepGraph& graph) const;
+  /// `altered` tells whether the map's content or the costs differ at all.
+  bool boundsStillHold(const FootstepGraph& graph, bool* altered) const;
   /// hs of a lattice node: the larger of its cell's bound and its heading's turning bound [-].
   float startBound(std::size_t node) const {
     const std::size_t cells = static_cast<std::size_t>(lsize_x_) * static_cast<std::size_t>(lsize_y_);
@@ -184,6 +188,7 @@ class DijkstraHeuristic {
   terrain::TerrainSnapshot snapshot_;            ///< the map the bounds were built on (or last kept for)
   std::map<std::string, double> levels_costs_;   ///< and its cost table
   bool kept_{false};
+  bool stale_{false};
   const FootstepGraph* levels_graph_{nullptr};
   int m_{5};                         ///< fine cells per coarse cell edge
   double fine_resolution_{0.02};

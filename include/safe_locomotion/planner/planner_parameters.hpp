@@ -26,6 +26,10 @@ struct PlannerParameters {
   double safety_weight{1.0};           ///< w_s [-], >= 0
   HeuristicMode heuristic{HeuristicMode::kDijkstra};
   double heuristic_weight{1.0};        ///< epsilon >= 1 of weighted A*: cost <= epsilon * optimal
+  /// epsilon (at least) while the heuristic is kept across a cost rise or a map change: its values
+  /// may then lie below the new cost-to-go, and with epsilon 1 A* expands every plan that was
+  /// optimal before; cost <= epsilon * optimal, in [1, 2]
+  double stale_heuristic_weight{1.05};
   double max_safety_cost{10.0};        ///< c_max: footholds above it are never used [-]
   double heuristic_resolution{0.1};    ///< cell of the heuristic's Dijkstra grid [m]
   /// dijkstra mode: cell of the backward Dijkstra over the coarse lattice (cell x heading x leg) [m];
