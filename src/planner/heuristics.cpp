@@ -155,7 +155,11 @@ void DijkstraHeuristic::buildCoarseSteps(const FootstepGraph& graph) {
     }
   }
   coarse_reach_ = reach;
-  const int span = 2 * reach + 3;  // every coarse offset lies within +-span/2 cells
+  const int span = 2 * reach + 3;
+  // With one map cell and one heading per lattice node, each coarse step is one real step: the
+  // search can check the stride-and-height limit on it as the forward search does.
+  const bool exact = lm_ == 1 && heading_group_ == 1;
+  const double stride_with_height = graph.model().limits.max_stride_with_height;  // every coarse offset lies within +-span/2 cells
   for (int group = 0; group < group_count_; ++group) {
     for (Leg swing : {Leg::kLeft, Leg::kRight}) {
       seen.assign(static_cast<std::size_t>(span * span * group_count_), 0);
@@ -178,7 +182,8 @@ void DijkstraHeuristic::buildCoarseSteps(const FootstepGraph& graph) {
                   ((group - target) * 2 + (static_cast<int>(otherLeg(swing)) - static_cast<int>(swing))) * cells;
               coarse_predecessors_[static_cast<std::size_t>(target) * 2 + static_cast<std::size_t>(swing)].push_back(
                   {static_cast<std::int16_t>(ox), static_cast<std::int16_t>(oy), static_cast<std::int16_t>(group),
-                   static_cast<std::int32_t>(delta)});
+                   static_cast<std::int32_t>(delta), step.forward,
+                   exact && std::abs(step.forward) > stride_with_height});
             }
           }
         }
@@ -309,6 +314,19 @@ void DijkstraHeuristic::boundFromStart(FootstepGraph& graph, const std::array<Fo
   last_start_ = start;
 }
 
+float DijkstraHeuristic::landingHeight(FootstepGraph& graph, std::size_t cell, int heading, bool* usable) const {
+  const int ix = static_cast<int>(cell % static_cast<std::size_t>(lsize_x_));
+  const int iy = static_cast<int>(cell / static_cast<std::size_t>(lsize_x_));
+  const std::size_t fine = graph.map()->index(ix, iy);
+  if (graph.evaluator().headingInvariant(fine)) {  // exactly flat under any sole there: its height
+    *usable = true;
+    return graph.map()->height()[fine];
+  }
+  const Foothold& f = graph.foothold(ix, iy, heading);
+  *usable = f.valid();
+  return f.z;
+}
+
 float DijkstraHeuristic::landingCost(FootstepGraph& graph, std::size_t cell, int group) {
   const float bound = cell_landing_[cell];
   if (std::isinf(bound) || cell_all_groups_[cell]) return bound;
@@ -380,6 +398,8 @@ bool DijkstraHeuristic::runLattice(FootstepGraph& graph, double time_budget, con
     const int group = static_cast<int>(plane >> 1);
     const float through = landingCost(graph, c, group) + value;  // a step landing on this node, then its H
     if (std::isinf(through)) continue;  // no usable sole to land on
+    float z_node = 0.0f;
+    bool z_known = false;
     const int cx = static_cast<int>(c % static_cast<std::size_t>(width));
     const int cy = static_cast<int>(c / static_cast<std::size_t>(width));
     // Away from the border every predecessor is on the lattice: no bounds checks.
@@ -393,10 +413,20 @@ bool DijkstraHeuristic::runLattice(FootstepGraph& graph, double time_budget, con
       }
       const std::size_t from = static_cast<std::size_t>(static_cast<std::int64_t>(node) + step.node_delta);
       if (through < to_go[from]) {
+        const std::size_t from_cell = static_cast<std::size_t>(static_cast<std::int64_t>(c) - step.dy * width - step.dx);
+        if (step.stride_limited) {
+          // A long stride onto or off something higher or lower is not a step at all (as in the
+          // forward search); from a pose where no sole stands the check is left out.
+          bool usable = true;
+          if (!z_known) {
+            z_node = landingHeight(graph, c, group, &usable);
+            z_known = true;
+          }
+          const float z_from = landingHeight(graph, from_cell, step.group, &usable);
+          if (usable && !graph.stepHeightAllowed(z_from, z_node, step.forward)) continue;
+        }
         to_go[from] = through;
-        const float start_bound =
-            std::max(from_start[static_cast<std::size_t>(static_cast<std::int64_t>(c) - step.dy * width - step.dx)],
-                     turn_start[step.group]);
+        const float start_bound = std::max(from_start[from_cell], turn_start[step.group]);
         if (std::isinf(start_bound)) continue;  // the start cannot reach it: never needed
         heap_.push_back({through + start_bound, static_cast<std::uint32_t>(from)});
         std::push_heap(heap_.begin(), heap_.end(), std::greater<>());

@@ -146,6 +146,10 @@ class DijkstraHeuristic {
     std::int16_t dy;
     std::int16_t group;
     std::int32_t node_delta;  ///< predecessor's node index minus the node's
+    float forward;            ///< the step's stride in the stance foot's frame [m] (exact steps only)
+    /// An exact step (lattice cell = map cell, one heading per group) longer than the envelope's
+    /// stride-with-height limit: allowed only between footholds of about the same height.
+    bool stride_limited;
   };
 
   /// One plane of cells per (heading group, leg): a node's predecessors lie in the few planes of
@@ -176,6 +180,9 @@ class DijkstraHeuristic {
   void boundFromStart(FootstepGraph& graph, const std::array<FootPose2D, 2>& start);
   /// Runs (or resumes) it; false when the budget [s] ran out before its stop.
   bool runLattice(FootstepGraph& graph, double time_budget, const StopCheck& stop);
+  /// Height [m] of the foothold of exact lattice node (map cell `cell`, heading `heading`); `usable`
+  /// false when none can be stood on there.
+  float landingHeight(FootstepGraph& graph, std::size_t cell, int heading, bool* usable) const;
   /// The least cost 1 + w_s * c_s of landing with a sole of heading group `group` centred in
   /// lattice cell `cell` [-]; infinity when none is usable (evaluated once, when first asked).
   float landingCost(FootstepGraph& graph, std::size_t cell, int group);
