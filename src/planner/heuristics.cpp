@@ -97,6 +97,8 @@ bool DijkstraHeuristic::buildLevels(FootstepGraph& graph, const StopCheck& stop)
         const float cheap = bound;
         bound = kInf;
         for (int h = 0; h < p.heading_count && bound > cheap; ++h) {
+          // Near the map's border most headings leave the observed cells: no sole query for those.
+          if (graph.evaluator().tooFewObserved(ix, iy, h, p.min_supported_fraction)) continue;
           const Foothold& f = graph.foothold(ix, iy, h);
           if (f.valid()) bound = std::min(bound, f.safety_cost);
         }

@@ -173,6 +173,26 @@ bool SoleEvaluator::cellKnown(std::size_t index) const {
   return !std::isnan(labelCost(map_->label()[index], map_->confidence()[index]));
 }
 
+bool SoleEvaluator::tooFewObserved(int ix, int iy, int heading, double min_supported_fraction) const {
+  if (map_ == nullptr || !map_->contains(ix, iy) || heading < 0 || heading >= footprints_.headingCount()) return true;
+  const auto& cells = footprints_.cells(heading);
+  // More gaps than this leave a supported fraction below the minimum (a margin for float rounding).
+  const double allowed = (1.0 - min_supported_fraction) * static_cast<double>(cells.size()) + 1e-6;
+  const auto& height = map_->height();
+  const std::size_t center = map_->index(ix, iy);
+  const int nx = map_->sizeX();
+  const int k = footprints_.radiusCells();
+  const bool interior = ix - k >= 0 && iy - k >= 0 && ix + k < nx && iy + k < map_->sizeY();
+  double gaps = 0.0;
+  for (const FootprintCell& cell : cells) {
+    const bool observed =
+        (interior || map_->contains(ix + cell.dx, iy + cell.dy)) &&
+        !std::isnan(height[static_cast<std::size_t>(static_cast<std::ptrdiff_t>(center) + cell.dy * nx + cell.dx)]);
+    if (!observed && ++gaps > allowed) return true;
+  }
+  return false;
+}
+
 float SoleEvaluator::costLowerBound(std::size_t index, double min_supported_fraction) const {
   if (map_ == nullptr || index >= map_->cellCount()) return 0.0f;
   if ((flat_[index] & kFlatGeometry) && (flat_[index] & kUniformLabel)) {

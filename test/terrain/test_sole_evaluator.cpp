@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <utility>
 
 using namespace safe_locomotion;
 using terrain::SoleEvaluator;
@@ -81,6 +82,40 @@ TEST(SoleEvaluator, FlatFloorIsFullySupportedAtEveryHeading) {
   cellOf(map, 0.99, 0.0, &ix, &iy);
   const auto edge = evaluator.geometry(ix, iy, 0);
   EXPECT_NEAR(edge.supported_fraction, 6.0 / 11.0, 0.01);
+}
+
+TEST(SoleEvaluator, TooFewObservedAgreesWithTheGeometryNearTheBorder) {
+  // Every pose of a strip across the floor's edge (the map's unobserved margin beyond it) and its
+  // corner: wherever the quick count says "too few observed", the sole query finds the sole
+  // unsupported; and it says so for most poses whose sole lies mostly beyond the edge.
+  const TerrainMap map = scene({});
+  const SoleFootprintTable table(kSole, 0.02, 36);
+  SoleEvaluator evaluator(table, {});
+  evaluator.setMap(&map);
+  const double min_fraction = 0.9;
+  int rejected = 0, unsupported = 0, checked = 0;
+  for (const auto& [x0, y0] : {std::pair<double, double>{0.8, 0.0}, {0.8, 0.8}}) {
+    int cx, cy;
+    cellOf(map, x0, y0, &cx, &cy);
+    for (int iy = cy - 3; iy <= cy + 15; iy += 3) {
+      for (int ix = cx; ix < map.sizeX(); ++ix) {
+        for (int h = 0; h < 36; ++h) {
+          const bool quick = evaluator.tooFewObserved(ix, iy, h, min_fraction);
+          const auto g = evaluator.geometry(ix, iy, h);
+          const bool below = !g.observed || g.supported_fraction < min_fraction;
+          if (quick) {
+            EXPECT_TRUE(below) << ix << ", " << iy << ", heading " << h;
+          }
+          rejected += quick;
+          unsupported += below;
+          ++checked;
+        }
+      }
+    }
+  }
+  EXPECT_GT(unsupported, checked / 4);
+  EXPECT_GT(rejected, unsupported * 9 / 10) << "gaps are what leaves these soles unsupported";
+  EXPECT_TRUE(evaluator.tooFewObserved(-1, 0, 0, min_fraction)) << "off the map";
 }
 
 TEST(SoleEvaluator, StepEdgeAndSlope) {

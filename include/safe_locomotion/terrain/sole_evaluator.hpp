@@ -96,6 +96,11 @@ class SoleEvaluator {
   /// Unknown and unobserved cells count as 0.
   float costLowerBound(std::size_t index, double min_supported_fraction) const;
 
+  /// True when so many cells under the sole at (ix, iy, heading) are unobserved or off the map that
+  /// it cannot have `min_supported_fraction` support: geometry() would find it unsupported. A read
+  /// of the heights only (no plane fit), for scans over many poses near the map's border.
+  bool tooFewObserved(int ix, int iy, int heading, double min_supported_fraction) const;
+
   /// True when every sole centred on cell `index` gives the same answer at every heading (its whole
   /// window is exactly flat, fixed and of one confidently labelled material).
   bool headingInvariant(std::size_t index) const {
