@@ -235,9 +235,8 @@ void DijkstraHeuristic::seedLattice(FootstepGraph& graph, const GoalStance& goal
   // The seeds only (a few hundred nodes): no scan of the whole lattice.
   for (const std::size_t node : seeds) {
     const float key = lattice_to_go_[node] + startBound(node);
-    if (!std::isinf(key)) heap_.push_back({key, static_cast<std::uint32_t>(node)});
+    if (!std::isinf(key)) heap_.push(key, static_cast<std::uint32_t>(node));
   }
-  std::make_heap(heap_.begin(), heap_.end(), std::greater<>());
 }
 
 void DijkstraHeuristic::rebuildHeap() {
@@ -246,9 +245,8 @@ void DijkstraHeuristic::rebuildHeap() {
   for (std::size_t node = 0; node < lattice_to_go_.size(); ++node) {
     if (lattice_done_[node] || std::isinf(lattice_to_go_[node])) continue;
     const float key = lattice_to_go_[node] + startBound(node);
-    if (!std::isinf(key)) heap_.push_back({key, static_cast<std::uint32_t>(node)});
+    if (!std::isinf(key)) heap_.push(key, static_cast<std::uint32_t>(node));
   }
-  std::make_heap(heap_.begin(), heap_.end(), std::greater<>());
 }
 
 void DijkstraHeuristic::boundFromStart(FootstepGraph& graph, const std::array<FootPose2D, 2>& start) {
@@ -373,7 +371,7 @@ bool DijkstraHeuristic::runLattice(FootstepGraph& graph, double time_budget, con
   const int width = lsize_x_, height = lsize_y_;
   std::size_t pops = 0;
   while (!heap_.empty()) {
-    const auto [key, node] = heap_.front();
+    const auto [key, node] = heap_.top();
     if (key > stop_key_) {
       frontier_ = key;
       return true;
@@ -384,8 +382,7 @@ bool DijkstraHeuristic::runLattice(FootstepGraph& graph, double time_budget, con
       frontier_ = key;  // every node not settled yet has H + hs >= key: still a lower bound
       return false;
     }
-    std::pop_heap(heap_.begin(), heap_.end(), std::greater<>());
-    heap_.pop_back();
+    heap_.pop();
     if (lattice_done_[node]) continue;  // stale entry
     lattice_done_[node] = true;
     ++settled_count_;
@@ -430,8 +427,7 @@ bool DijkstraHeuristic::runLattice(FootstepGraph& graph, double time_budget, con
         to_go[from] = through;
         const float start_bound = std::max(from_start[from_cell], turn_start[step.group]);
         if (std::isinf(start_bound)) continue;  // the start cannot reach it: never needed
-        heap_.push_back({through + start_bound, static_cast<std::uint32_t>(from)});
-        std::push_heap(heap_.begin(), heap_.end(), std::greater<>());
+        heap_.push(through + start_bound, static_cast<std::uint32_t>(from));
       }
     }
   }

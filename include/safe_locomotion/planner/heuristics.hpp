@@ -31,6 +31,7 @@
 #pragma once
 
 #include "safe_locomotion/planner/footstep_graph.hpp"
+#include "safe_locomotion/planner/radix_heap.hpp"
 #include "safe_locomotion/terrain/terrain_change.hpp"
 
 #include <algorithm>
@@ -233,7 +234,7 @@ class DijkstraHeuristic {
   std::vector<float> lattice_to_go_;      ///< per coarse lattice node: H with landing cost 1 + w_s * s
   std::vector<bool> lattice_done_;        ///< settled nodes: lattice_to_go_ is exact there
   std::size_t settled_count_{0};          ///< set bits of lattice_done_
-  std::vector<std::pair<float, std::uint32_t>> heap_;  ///< the search's queue: (H + hs, node), min first
+  RadixHeap heap_;                        ///< the search's queue: (H + hs, node), least first (keys never drop)
   std::vector<float> cell_start_;         ///< per lattice cell: hs, bound of the cost from the start to land there
   std::vector<float> turn_start_;         ///< per heading group: landings needed to turn a foot there from the start
   float frontier_{0.0f};                  ///< least key left in the queue when the search stopped

@@ -1,0 +1,83 @@
+// A monotone priority queue (radix heap) of non-negative float keys, for searches whose popped keys
+// never decrease (A* with a consistent heuristic): push O(1), pop amortised O(bits). Keys are
+// ordered by their IEEE bit patterns, which sort like the values for keys >= 0. ROS-free.
+#pragma once
+
+#include <algorithm>
+#include <array>
+#include <cstdint>
+#include <cstring>
+#include <utility>
+#include <vector>
+
+namespace safe_locomotion::planner {
+
+class RadixHeap {
+ public:
+  using Entry = std::pair<float, std::uint32_t>;  ///< (key, value)
+
+  /// Empties the queue; the next keys may start again from 0.
+  void clear() {
+    for (auto& bucket : buckets_) bucket.clear();
+    last_ = 0;
+    size_ = 0;
+  }
+  bool empty() const { return size_ == 0; }
+  std::size_t size() const { return size_; }
+
+  /// Adds an entry. A key below the last popped one (rounding in a consistent search) is raised to it.
+  void push(float key, std::uint32_t value) {
+    std::uint32_t b = key > 0.0f ? bitsOf(key) : 0u;
+    if (b < last_) b = last_;
+    buckets_[bucketOf(b)].push_back({b, value});
+    ++size_;
+  }
+  /// The entry with the least key (the queue must not be empty).
+  Entry top() {
+    settle();
+    const auto& e = buckets_[0].back();
+    return {keyOf(e.first), e.second};
+  }
+  /// Removes top().
+  void pop() {
+    settle();
+    buckets_[0].pop_back();
+    --size_;
+  }
+
+ private:
+  static std::uint32_t bitsOf(float key) {
+    std::uint32_t b;
+    std::memcpy(&b, &key, sizeof b);
+    return b;
+  }
+  static float keyOf(std::uint32_t b) {
+    float key;
+    std::memcpy(&key, &b, sizeof key);
+    return key;
+  }
+  /// 0 for the last popped key itself, else 1 + the highest bit in which the key differs from it.
+  std::size_t bucketOf(std::uint32_t b) const {
+    return b == last_ ? 0 : static_cast<std::size_t>(32 - __builtin_clz(b ^ last_));
+  }
+  /// Moves the least entries into bucket 0: the first non-empty bucket is split around its least key.
+  void settle() {
+    if (!buckets_[0].empty()) return;
+    std::size_t i = 1;
+    while (buckets_[i].empty()) ++i;
+    std::uint32_t least = buckets_[i].front().first;
+    for (const auto& e : buckets_[i]) least = std::min(least, e.first);
+    last_ = least;
+    moving_.swap(buckets_[i]);
+    for (const auto& e : moving_) buckets_[bucketOf(e.first)].push_back(e);  // all into buckets below i
+    moving_.clear();
+    moving_.swap(buckets_[i]);  // bucket i keeps its capacity
+  }
+
+  std::array<std::vector<std::pair<std::uint32_t, std::uint32_t>>, 33> buckets_;
+  std::vector<std::pair<std::uint32_t, std::uint32_t>> moving_;
+  std::uint32_t last_{0};
+  std::size_t size_{0};
+};
+
+}  // namespace safe_locomotion::planner
