@@ -27,7 +27,7 @@ heading_count: 36           # discrete sole headings; 36 (10 deg) makes the +-20
 # --- goal: both feet within tolerance of the goal stance (the last foot within tolerance, the
 # closing step exactly on the other goal foot) ---
 goal_position_tolerance: 0.05  # [m]
-goal_yaw_tolerance: 0.2        # [rad]
+goal_yaw_tolerance: 0.1        # [rad]; just over half a 10 deg heading bin: both final feet at the lattice headings nearest the goal heading
 
 # --- limits per request (a request's 0 means these) ---
 time_limit: 1.0             # [s]; bounds the whole request, the heuristic included (half of it at most for its lattice search)

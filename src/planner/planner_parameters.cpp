@@ -54,6 +54,10 @@ std::string validate(const PlannerParameters& p) {
     return "goal_position_tolerance must be finite and > 0 [m]";
   }
   if (!finite(p.goal_yaw_tolerance) || p.goal_yaw_tolerance <= 0.0) return "goal_yaw_tolerance must be > 0 [rad]";
+  if (p.heading_count >= 4 && p.goal_yaw_tolerance < M_PI / p.heading_count) {
+    // Below half a heading bin a goal heading between two bins could not be reached at all.
+    return "goal_yaw_tolerance must be at least half a heading bin (pi / heading_count) [rad]";
+  }
   if (!finite(p.time_limit) || p.time_limit <= 0.0) return "time_limit must be finite and > 0 [s]";
   if (p.max_expansions == 0) return "max_expansions must be > 0";
   if (p.max_steps == 0 || p.max_steps > 65535) return "max_steps must be in [1, 65535]";

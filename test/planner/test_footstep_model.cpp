@@ -157,7 +157,11 @@ TEST(PlannerParameters, FileMatchesDefaultsAndBadValuesAreRejected) {
                         {"zero time limit", "time_limit: 0"},
                         {"negative unknown cost", "unknown_cost: -2"},
                         {"lattice cell below the map cell", "lattice_resolution: 0.01"},
-                        {"negative lattice cell", "lattice_resolution: -0.02"}};
+                        {"negative lattice cell", "lattice_resolution: -0.02"},
+                        {"stale weight below 1", "stale_heuristic_weight: 0.9"},
+                        {"stale weight above 2", "stale_heuristic_weight: 2.5"},
+                        {"yaw tolerance below half a 10 degree bin", "goal_yaw_tolerance: 0.08"},
+                        {"yaw tolerance below half a 20 degree bin", "heading_count: 18\ngoal_yaw_tolerance: 0.1"}};
   for (const Case& c : cases) {
     EXPECT_THROW(parsePlannerParameters(c.yaml), std::runtime_error) << c.name;
   }

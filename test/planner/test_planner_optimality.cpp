@@ -121,6 +121,7 @@ TEST(PlannerOptimality, AStarCostEqualsExhaustiveDijkstra) {
     for (double w_s : {0.0, 1.0, 3.0}) {
       PlannerParameters p;
       p.heading_count = 18;
+      p.goal_yaw_tolerance = 0.2;  // over half of the 20 degree heading bin
       p.safety_weight = w_s;
       p.time_limit = 30.0;
       p.max_expansions = 5000000;
@@ -175,6 +176,7 @@ TEST(PlannerOptimality, HeuristicNeverExceedsTheTrueCostToGoOnThePlan) {
     const PlanRequest request = requestFor(scene, model);
     PlannerParameters p;
     p.heading_count = 18;
+    p.goal_yaw_tolerance = 0.2;  // over half of the 20 degree heading bin
     p.safety_weight = 1.0;
     FootstepPlanner planner(model, p);
     const PlanResult r = planner.plan(map, costs, request);
@@ -215,6 +217,7 @@ TEST(PlannerOptimality, LatticeBoundCutShortStaysBelowTheCompleteOneAndResumes) 
   const PlanRequest request = requestFor(scene, model);
   PlannerParameters p;
   p.heading_count = 18;
+  p.goal_yaw_tolerance = 0.2;  // over half of the 20 degree heading bin
   FootstepPlanner planner(model, p);
   const PlanResult r = planner.plan(map, costs, request);
   ASSERT_EQ(r.status, PlanStatus::kOk) << describe(r);
@@ -259,6 +262,7 @@ TEST(PlannerOptimality, BoundsKeptAfterACostRoseAndRebuiltAfterOneFellStayOptima
     const PlanRequest request = requestFor(scene, model);
     PlannerParameters p;
     p.heading_count = 18;
+    p.goal_yaw_tolerance = 0.2;  // over half of the 20 degree heading bin
     p.time_limit = 30.0;
     p.max_expansions = 5000000;
     p.obstacle_margin = 0.0;

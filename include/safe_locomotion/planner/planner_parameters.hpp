@@ -48,7 +48,9 @@ struct PlannerParameters {
   int heading_count{36};               ///< discrete headings (36 = 10 deg, so +-20 deg turns are exact)
   // --- goal ---
   double goal_position_tolerance{0.05};  ///< [m]
-  double goal_yaw_tolerance{0.2};        ///< [rad]
+  /// [rad]; just over half a heading bin (5 deg at 36 headings): both final feet stand at the
+  /// lattice headings nearest the goal heading (0.2 let the foot before the closing step end 10 deg off)
+  double goal_yaw_tolerance{0.1};
   // --- limits per request (defaults when the request gives 0) ---
   double time_limit{1.0};              ///< [s]
   std::uint32_t max_expansions{200000};

@@ -68,14 +68,14 @@ class RadixHeap {
     std::uint32_t least = buckets_[i].front().first;
     for (const auto& e : buckets_[i]) least = std::min(least, e.first);
     last_ = least;
-    moving_.swap(buckets_[i]);
-    for (const auto& e : moving_) buckets_[bucketOf(e.first)].push_back(e);  // all into buckets below i
-    moving_.clear();
-    moving_.swap(buckets_[i]);  // bucket i keeps its capacity
+    std::vector<std::pair<std::uint32_t, std::uint32_t>> moving;
+    moving.swap(buckets_[i]);
+    for (const auto& e : moving) buckets_[bucketOf(e.first)].push_back(e);  // all into buckets below i
+    // `moving` frees its storage: were every bucket to keep its largest capacity, the queue of the
+    // 8 m map's search would hold several times its entries (peak RSS 168 -> 203 MB).
   }
 
   std::array<std::vector<std::pair<std::uint32_t, std::uint32_t>>, 33> buckets_;
-  std::vector<std::pair<std::uint32_t, std::uint32_t>> moving_;
   std::uint32_t last_{0};
   std::size_t size_{0};
 };
