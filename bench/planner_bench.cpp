@@ -120,7 +120,7 @@ struct GridFigures {
   int errors{0};                 ///< any other status
   int limit_violations{0};       ///< steps outside the model's limits
   int cost_mismatches{0};        ///< warm replan's cost differs from the cold plan's
-  int heading_off{0};            ///< OK plans whose last foot is >= 5 deg off the goal heading
+  int heading_off{0};            ///< OK plans ending with a foot more than half a heading bin (5.5 deg) off the goal heading
   double worst_bound{1.0};       ///< largest suboptimality bound reported
 };
 
@@ -158,7 +158,12 @@ GridFigures runGrid(const FootstepModel& model, PlannerParameters p, const terra
     g.worst_bound = std::max(g.worst_bound, r.statistics.suboptimality_bound);
     g.steps.push_back(static_cast<double>(r.full_plan.size()));
     g.position_error_cm.push_back(100.0 * r.best_distance_to_goal);
-    if (!r.full_plan.empty() && std::abs(wrapAngle(r.full_plan.back().pose.yaw - request.goal.yaw)) >= 5.0 * M_PI / 180.0) {
+    // Both final feet: the closing step lands on the snapped goal foot, the foot before it only
+    // within the yaw tolerance.
+    FootPose2D last_feet[2] = {request.start_left, request.start_right};
+    for (const PlannedFootstep& step : r.full_plan) last_feet[static_cast<std::size_t>(step.leg)] = step.pose;
+    if (std::abs(wrapAngle(last_feet[0].yaw - request.goal.yaw)) > 5.5 * M_PI / 180.0 ||
+        std::abs(wrapAngle(last_feet[1].yaw - request.goal.yaw)) > 5.5 * M_PI / 180.0) {
       ++g.heading_off;
     }
     const PlanResult warm = planner.plan(map, costs, request);
@@ -172,7 +177,7 @@ GridFigures runGrid(const FootstepModel& model, PlannerParameters p, const terra
 void printGrid(const char* name, const GridFigures& g) {
   std::printf("%-44s %d plans: %d OK, %d time limit, %d refused (goal unusable or no path), %d errors; cold median "
               "%.1f ms, p90 %.1f ms, max %.1f ms; median %.0f steps; %d steps outside the limits, %d warm/cold cost "
-              "mismatches, %d plans ending >= 5 deg off the goal heading, final position error median %.1f cm; "
+              "mismatches, %d plans ending with a foot > 5.5 deg off the goal heading, final position error median %.1f cm; "
               "largest suboptimality bound %.2f\n",
               name, g.plans, g.ok, g.timeouts, g.refused, g.errors, median(g.cold_ms), percentile(g.cold_ms, 0.9),
               g.cold_ms.empty() ? 0.0 : *std::max_element(g.cold_ms.begin(), g.cold_ms.end()), median(g.steps),
@@ -286,32 +291,22 @@ int main(int argc, char** argv) {
                 map_change.statistics.path_cost, map_change.statistics.heuristic_kept ? "kept" : "rebuilt");
   }
 
-  // A request whose goal is the start stance (cold), and a new goal on a map planned before.
-  double at_goal_ms = 0.0, new_goal_ms = 0.0;
+  // A new goal on a map planned before.
+  double new_goal_ms = 0.0;
   PlanResult new_goal;
   {
-    std::vector<double> at_ms, goal_ms;
-    PlanRequest at_goal = fig6_request;
-    at_goal.goal = {0.5 * (fig6_request.start_left.x + fig6_request.start_right.x),
-                    0.5 * (fig6_request.start_left.y + fig6_request.start_right.y), fig6_request.start_left.yaw};
+    std::vector<double> goal_ms;
     PlanRequest other_goal = fig6_request;
     other_goal.goal.y += 0.5;
     for (int i = 0; i < cold; ++i) {
-      FootstepPlanner fresh(model, ours);
-      Clock::time_point t = Clock::now();
-      const PlanResult r = fresh.plan(fig6_map, fig6_costs, at_goal);
-      at_ms.push_back(msSince(t));
-      if (r.status != PlanStatus::kOk || !r.full_plan.empty()) std::printf("at-goal request: %s\n", r.message.c_str());
       FootstepPlanner planner(model, ours);
       planner.plan(fig6_map, fig6_costs, fig6_request);
-      t = Clock::now();
+      const Clock::time_point t = Clock::now();
       new_goal = planner.plan(fig6_map, fig6_costs, other_goal);
       goal_ms.push_back(msSince(t));
     }
-    at_goal_ms = median(at_ms);
     new_goal_ms = median(goal_ms);
-    std::printf("fig6 request at the start stance (cold): %.2f ms; a new goal 0.5 m aside on the planned map: %s, %.1f ms\n",
-                at_goal_ms, statusName(new_goal.status), new_goal_ms);
+    std::printf("fig6 new goal 0.5 m aside on the planned map: %s, %.1f ms\n", statusName(new_goal.status), new_goal_ms);
   }
 
   const scenario::Scenario large = planner_scenes::largeMap(64, 7);
@@ -355,6 +350,24 @@ int main(int argc, char** argv) {
   const terrain::TerrainMap flat_map = terrain::rasterizeScenario(planner_scenes::floorOnly(7.2, 7.2, 0.0, 0.0));
   terrain::SafetyCostTable flat_costs;
   flat_costs.set("floor", 0.0);
+  // A request whose goal is the start stance, cold, on the grid's floor.
+  double at_goal_ms = 0.0;
+  {
+    std::vector<double> at_ms;
+    PlanRequest at_goal;
+    at_goal.start_left = stanceFoot({0.0, 0.0, 0.0}, Leg::kLeft, model.nominal_separation);
+    at_goal.start_right = stanceFoot({0.0, 0.0, 0.0}, Leg::kRight, model.nominal_separation);
+    at_goal.goal = {0.0, 0.0, 0.0};
+    for (int i = 0; i < cold; ++i) {
+      FootstepPlanner fresh(model, defaults);
+      const Clock::time_point t = Clock::now();
+      const PlanResult r = fresh.plan(flat_map, flat_costs, at_goal);
+      at_ms.push_back(msSince(t));
+      if (r.status != PlanStatus::kOk || !r.full_plan.empty()) std::printf("at-goal request: %s\n", r.message.c_str());
+    }
+    at_goal_ms = median(at_ms);
+    std::printf("request at the start stance, 7.2 m floor, cold: %.2f ms\n", at_goal_ms);
+  }
   const GridFigures jsk = runGrid(model, defaults, flat_map, flat_costs, {0.0, 0.0, 0.0}, goals, 10.0);
   printGrid("jsk goal grid, flat ground, cold", jsk);
   scenario::Scenario wide_fig6 = planner_scenes::fig6();
