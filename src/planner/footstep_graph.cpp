@@ -33,6 +33,8 @@ FootstepGraph::FootstepGraph(const FootstepModel& model, const PlannerParameters
   if (!error.empty()) throw std::invalid_argument(error);
   max_step_up_ = static_cast<float>(model.limits.max_step_up);
   max_step_down_ = static_cast<float>(model.limits.max_step_down);
+  static std::atomic<std::uint64_t> ids{1};
+  id_ = ids.fetch_add(1);
 }
 
 void FootstepGraph::setTerrain(const terrain::TerrainMap* map, const terrain::SafetyCostTable& costs) {

@@ -48,6 +48,7 @@ bool FootstepPlanner::setParameters(const PlannerParameters& parameters, std::st
   }
   parameters_ = parameters;
   graph_ = std::make_unique<FootstepGraph>(model_, parameters_);
+  dijkstra_ = DijkstraHeuristic();  // its bounds were for the old parameters
   return true;
 }
 

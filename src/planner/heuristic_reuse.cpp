@@ -14,7 +14,8 @@ namespace safe_locomotion::planner {
 
 bool DijkstraHeuristic::boundsStillHold(const FootstepGraph& graph, bool* altered) const {
   *altered = true;
-  if (levels_graph_ != &graph || graph.map() == nullptr) return false;
+  // Another graph (new parameters) never keeps anything: the bounds depend on its parameters.
+  if (levels_graph_ != &graph || levels_graph_id_ != graph.id() || graph.map() == nullptr) return false;
   const terrain::TerrainMap& map = *graph.map();
   const PlannerParameters& p = graph.parameters();
   if (!terrain::costsOnlyRose(levels_costs_, graph.costEntries(), p.support.unknown_cost)) return false;

@@ -134,6 +134,7 @@ bool DijkstraHeuristic::buildLevels(FootstepGraph& graph, const StopCheck& stop)
   }
   buildCoarseSteps(graph);
   levels_graph_ = &graph;
+  levels_graph_id_ = graph.id();
   levels_stamp_ = graph.terrainStamp();
   snapshot_.take(map);
   levels_costs_ = graph.costEntries();
@@ -444,7 +445,7 @@ void DijkstraHeuristic::extendTo(FootstepGraph& graph, float key, double time_bu
 bool DijkstraHeuristic::build(FootstepGraph& graph, const GoalStance& goal, const std::array<FootPose2D, 2>& start,
                               double lattice_time_budget, const StopCheck& stop) {
   const auto started = std::chrono::steady_clock::now();
-  bool fresh_levels = levels_graph_ != &graph || levels_stamp_ != graph.terrainStamp();
+  bool fresh_levels = levels_graph_ != &graph || levels_graph_id_ != graph.id() || levels_stamp_ != graph.terrainStamp();
   kept_ = false;
   bool altered = false;
   if (fresh_levels && boundsStillHold(graph, &altered)) {

@@ -354,3 +354,33 @@ TEST(PlannerOptimality, BoundsKeptAfterAFloorChangeNearTheStartRebuiltNearAFooth
   const PlanResult bridged = replan(filled, false, "pit filled beside the metal frame");
   EXPECT_LE(bridged.statistics.path_cost, near_start.statistics.path_cost + 1e-6);
 }
+
+TEST(PlannerOptimality, NewParametersNeverKeepTheOldBounds) {
+  // Bounds built with w_s = 0 are far below the cost-to-go with w_s = 1: after setParameters the
+  // heuristic starts afresh (even when the new graph lands at the old one's address).
+  const FootstepModel model = chidori();
+  const scenario::Scenario scene = planner_scenes::fig6();
+  const terrain::TerrainMap map = terrain::rasterizeScenario(scene, terrain::RasterOptions{0.02, 0.2});
+  const terrain::SafetyCostTable costs = planner_scenes::fig6Costs();
+  const PlanRequest request = requestFor(scene, model);
+  PlannerParameters p;
+  p.time_limit = 30.0;
+  FootstepPlanner fresh(model, p);
+  const PlanResult reference = fresh.plan(map, costs, request);
+  ASSERT_EQ(reference.status, PlanStatus::kOk);
+  PlannerParameters off = p;
+  off.safety_weight = 0.0;
+  FootstepPlanner planner(model, off);
+  ASSERT_EQ(planner.plan(map, costs, request).status, PlanStatus::kOk);
+  for (int i = 0; i < 3; ++i) {  // back and forth: graphs may reuse freed addresses
+    ASSERT_TRUE(planner.setParameters(i % 2 == 0 ? p : off));
+    const PlanResult r = planner.plan(map, costs, request);
+    ASSERT_EQ(r.status, PlanStatus::kOk) << i;
+    EXPECT_FALSE(r.statistics.heuristic_kept) << i;
+    EXPECT_DOUBLE_EQ(r.statistics.suboptimality_bound, 1.0) << i;
+    if (i % 2 == 0) {
+      EXPECT_NEAR(r.statistics.path_cost, reference.statistics.path_cost, 1e-6) << i;
+      EXPECT_EQ(r.statistics.expansions, reference.statistics.expansions) << i;
+    }
+  }
+}

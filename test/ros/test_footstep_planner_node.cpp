@@ -202,7 +202,11 @@ TEST(FootstepPlannerNode, AvoidsTheSpongeOnceItsCostIsPublished) {
   double sum = 0.0;
   for (const Footstep& f : r.full_plan.footsteps) sum += f.safety_cost;
   EXPECT_NEAR(r.statistics.path_cost, static_cast<double>(r.full_plan.footsteps.size()) + sum, 1e-6);
-  EXPECT_NEAR(r.statistics.suboptimality_bound, 1.0, 1e-9);
+  // Optimal (1), or within stale_heuristic_weight (1.05) when the heuristic of the plans before
+  // was kept across the new table (known costs at least the unknown cost: nothing got cheaper).
+  EXPECT_TRUE(std::abs(r.statistics.suboptimality_bound - 1.0) < 1e-9 ||
+              std::abs(r.statistics.suboptimality_bound - 1.05) < 1e-9)
+      << r.statistics.suboptimality_bound;
 }
 
 /// Sets one double parameter through dynamic_reconfigure; false when the call failed.

@@ -164,6 +164,8 @@ class FootstepGraph {
   /// Changes whenever the foothold cache is emptied (new map, map version or cost table); unique
   /// across all graphs of the process (a new graph never repeats an old graph's stamp).
   std::uint64_t terrainStamp() const { return stamp_; }
+  /// Unique per graph of the process (another graph at the same address has another id).
+  std::uint64_t id() const { return id_; }
 
   /// Time spent in sole geometry [s], safety lookups [s], and the number of uncached evaluations
   /// since setTerrain.
@@ -190,6 +192,7 @@ class FootstepGraph {
   std::uint64_t cached_version_{0};
   std::map<std::string, double> cached_costs_;
   std::uint64_t stamp_{0};
+  std::uint64_t id_{0};
   /// Dense index (cell x heading) into cache_; kNotCached where not evaluated. 4 bytes per lattice
   /// pose (23 MB for an 8 m x 8 m map at 0.02 m and 36 headings), one memory access per query.
   std::vector<std::uint32_t> cache_index_;

@@ -198,6 +198,7 @@ class DijkstraHeuristic {
   bool kept_{false};
   bool stale_{false};
   const FootstepGraph* levels_graph_{nullptr};
+  std::uint64_t levels_graph_id_{0};              ///< its id(): a new graph at the same address is another graph
   int m_{5};                         ///< fine cells per coarse cell edge
   double fine_resolution_{0.02};
   int fine_x_{0};
