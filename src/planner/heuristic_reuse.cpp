@@ -9,8 +9,37 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 namespace safe_locomotion::planner {
+
+bool DijkstraHeuristic::levelAround(const FootstepGraph& graph, const std::vector<std::size_t>& changed,
+                                     int window) const {
+  // Every foothold a step from or onto the changed soles can reach: the changed cells' box grown by
+  // the sole window and the longest step. Level within half the height-change threshold there,
+  // no stride near the change was dropped for its height.
+  int x0 = fine_x_, y0 = fine_y_, x1 = -1, y1 = -1;
+  for (const std::size_t i : changed) {
+    const int ix = static_cast<int>(i % static_cast<std::size_t>(fine_x_));
+    const int iy = static_cast<int>(i / static_cast<std::size_t>(fine_x_));
+    x0 = std::min(x0, ix);
+    y0 = std::min(y0, iy);
+    x1 = std::max(x1, ix);
+    y1 = std::max(y1, iy);
+  }
+  const int reach = 2 * window + static_cast<int>(std::ceil(one_step_reach_ / fine_resolution_)) + 1;
+  const std::vector<float>& height = snapshot_.height();
+  float low = std::numeric_limits<float>::infinity(), high = -std::numeric_limits<float>::infinity();
+  for (int y = std::max(0, y0 - reach); y <= std::min(fine_y_ - 1, y1 + reach); ++y) {
+    for (int x = std::max(0, x0 - reach); x <= std::min(fine_x_ - 1, x1 + reach); ++x) {
+      const float h = height[static_cast<std::size_t>(y) * static_cast<std::size_t>(fine_x_) + static_cast<std::size_t>(x)];
+      if (std::isnan(h)) continue;
+      low = std::min(low, h);
+      high = std::max(high, h);
+    }
+  }
+  return !(high - low > 0.5 * graph.model().limits.height_change_threshold);
+}
 
 bool DijkstraHeuristic::boundsStillHold(const FootstepGraph& graph, bool* altered) const {
   *altered = true;
@@ -68,6 +97,9 @@ bool DijkstraHeuristic::boundsStillHold(const FootstepGraph& graph, bool* altere
       if (!holds(ix, y)) return false;
     }
   }
+  // The exact lattice steps drop long strides between footholds of different heights: where the
+  // old terrain around the change was not level, a stride dropped there may be a step now.
+  if (lm_ == 1 && heading_group_ == 1 && !levelAround(graph, changed, r)) return false;
   // The closing step's cost (the seeds of the lattice search) is that of the goal feet's footholds.
   if (have_goal_) {
     for (const LatticeState& target : last_goal_.snapped) {

@@ -384,3 +384,34 @@ TEST(PlannerOptimality, NewParametersNeverKeepTheOldBounds) {
     }
   }
 }
+
+TEST(PlannerOptimality, AChangeWithinAStrideOfAHeightStepRebuilds) {
+  // The exact lattice steps drop long strides between footholds of different heights, so a free
+  // floor change within a stride of a 5 cm floor-coloured plateau rebuilds the heuristic; the
+  // replan costs what a fresh planner finds.
+  const FootstepModel model = chidori();
+  scenario::Scenario scene = planner_scenes::fig6();
+  scene.objects.push_back(planner_scenes::box("plateau", "floor", 0.9, -0.9, 0.8, 0.8, 0.05));
+  const terrain::TerrainMap map = terrain::rasterizeScenario(scene, terrain::RasterOptions{0.02, 0.2});
+  const terrain::SafetyCostTable costs = planner_scenes::fig6Costs();
+  const PlanRequest request = requestFor(scene, model);
+  PlannerParameters p;
+  p.time_limit = 30.0;
+  FootstepPlanner planner(model, p);
+  ASSERT_EQ(planner.plan(map, costs, request).status, PlanStatus::kOk);
+  // A 0.2 m patch of the plateau's top lowered to the floor, 0.3 m inside its edge.
+  terrain::TerrainMap edited = map;
+  int cx, cy;
+  ASSERT_TRUE(edited.cellAt(0.8, -0.9, &cx, &cy));
+  for (int iy = cy; iy < cy + 10; ++iy) {
+    for (int ix = cx; ix < cx + 10; ++ix) edited.height()[edited.index(ix, iy)] = 0.0f;
+  }
+  edited.touch();
+  const PlanResult r = planner.plan(edited, costs, request);
+  EXPECT_FALSE(r.statistics.heuristic_kept);
+  FootstepPlanner fresh(model, p);
+  const PlanResult reference = fresh.plan(edited, costs, request);
+  ASSERT_EQ(r.status, PlanStatus::kOk) << describe(r);
+  ASSERT_EQ(reference.status, PlanStatus::kOk);
+  EXPECT_NEAR(r.statistics.path_cost, reference.statistics.path_cost, 1e-6);
+}

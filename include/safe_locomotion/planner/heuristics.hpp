@@ -167,6 +167,9 @@ class DijkstraHeuristic {
   /// least possible landing cost (1) and no unusable heading (heuristic_reuse.cpp).
   /// `altered` tells whether the map's content or the costs differ at all.
   bool boundsStillHold(const FootstepGraph& graph, bool* altered) const;
+  /// True when the old terrain is level (within half the envelope's height-change threshold) over
+  /// every foothold a step can reach from a sole within `window` cells of a changed cell.
+  bool levelAround(const FootstepGraph& graph, const std::vector<std::size_t>& changed, int window) const;
   /// hs of a lattice node: the larger of its cell's bound and its heading's turning bound [-].
   float startBound(std::size_t node) const {
     const std::size_t cells = static_cast<std::size_t>(lsize_x_) * static_cast<std::size_t>(lsize_y_);

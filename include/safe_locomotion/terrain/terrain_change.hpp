@@ -20,6 +20,8 @@ class TerrainSnapshot {
   /// Forgets the copy (changedCells() is false afterwards).
   void clear();
   bool empty() const { return height_.empty(); }
+  /// The copied heights (NaN where unobserved), indexed as the map's cells.
+  const std::vector<float>& height() const { return height_; }
 
   /// The indices of the cells whose content differs in `map`, in increasing order. False when the
   /// maps cannot be compared cell by cell (nothing taken, another grid, or a label id that names
