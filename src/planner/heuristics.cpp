@@ -97,6 +97,8 @@ bool DijkstraHeuristic::buildLevels(FootstepGraph& graph, const StopCheck& stop)
         const float cheap = bound;
         bound = kInf;
         for (int h = 0; h < p.heading_count && bound > cheap; ++h) {
+          // Near the map's border most headings leave the observed cells: no sole query for those.
+          if (graph.evaluator().tooFewObserved(ix, iy, h, p.min_supported_fraction)) continue;
           const Foothold& f = graph.foothold(ix, iy, h);
           if (f.valid()) bound = std::min(bound, f.safety_cost);
         }
@@ -132,7 +134,10 @@ bool DijkstraHeuristic::buildLevels(FootstepGraph& graph, const StopCheck& stop)
   }
   buildCoarseSteps(graph);
   levels_graph_ = &graph;
+  levels_graph_id_ = graph.id();
   levels_stamp_ = graph.terrainStamp();
+  snapshot_.take(map);
+  levels_costs_ = graph.costEntries();
   return true;
 }
 
@@ -153,7 +158,11 @@ void DijkstraHeuristic::buildCoarseSteps(const FootstepGraph& graph) {
     }
   }
   coarse_reach_ = reach;
-  const int span = 2 * reach + 3;  // every coarse offset lies within +-span/2 cells
+  const int span = 2 * reach + 3;
+  // With one map cell and one heading per lattice node, each coarse step is one real step: the
+  // search can check the stride-and-height limit on it as the forward search does.
+  const bool exact = lm_ == 1 && heading_group_ == 1;
+  const double stride_with_height = graph.model().limits.max_stride_with_height;  // every coarse offset lies within +-span/2 cells
   for (int group = 0; group < group_count_; ++group) {
     for (Leg swing : {Leg::kLeft, Leg::kRight}) {
       seen.assign(static_cast<std::size_t>(span * span * group_count_), 0);
@@ -176,7 +185,8 @@ void DijkstraHeuristic::buildCoarseSteps(const FootstepGraph& graph) {
                   ((group - target) * 2 + (static_cast<int>(otherLeg(swing)) - static_cast<int>(swing))) * cells;
               coarse_predecessors_[static_cast<std::size_t>(target) * 2 + static_cast<std::size_t>(swing)].push_back(
                   {static_cast<std::int16_t>(ox), static_cast<std::int16_t>(oy), static_cast<std::int16_t>(group),
-                   static_cast<std::int32_t>(delta)});
+                   static_cast<std::int32_t>(delta), step.forward,
+                   exact && std::abs(step.forward) > stride_with_height});
             }
           }
         }
@@ -226,9 +236,8 @@ void DijkstraHeuristic::seedLattice(FootstepGraph& graph, const GoalStance& goal
   // The seeds only (a few hundred nodes): no scan of the whole lattice.
   for (const std::size_t node : seeds) {
     const float key = lattice_to_go_[node] + startBound(node);
-    if (!std::isinf(key)) heap_.push_back({key, static_cast<std::uint32_t>(node)});
+    if (!std::isinf(key)) heap_.push(key, static_cast<std::uint32_t>(node));
   }
-  std::make_heap(heap_.begin(), heap_.end(), std::greater<>());
 }
 
 void DijkstraHeuristic::rebuildHeap() {
@@ -237,9 +246,8 @@ void DijkstraHeuristic::rebuildHeap() {
   for (std::size_t node = 0; node < lattice_to_go_.size(); ++node) {
     if (lattice_done_[node] || std::isinf(lattice_to_go_[node])) continue;
     const float key = lattice_to_go_[node] + startBound(node);
-    if (!std::isinf(key)) heap_.push_back({key, static_cast<std::uint32_t>(node)});
+    if (!std::isinf(key)) heap_.push(key, static_cast<std::uint32_t>(node));
   }
-  std::make_heap(heap_.begin(), heap_.end(), std::greater<>());
 }
 
 void DijkstraHeuristic::boundFromStart(FootstepGraph& graph, const std::array<FootPose2D, 2>& start) {
@@ -307,6 +315,19 @@ void DijkstraHeuristic::boundFromStart(FootstepGraph& graph, const std::array<Fo
   last_start_ = start;
 }
 
+float DijkstraHeuristic::landingHeight(FootstepGraph& graph, std::size_t cell, int heading, bool* usable) const {
+  const int ix = static_cast<int>(cell % static_cast<std::size_t>(lsize_x_));
+  const int iy = static_cast<int>(cell / static_cast<std::size_t>(lsize_x_));
+  const std::size_t fine = graph.map()->index(ix, iy);
+  if (graph.evaluator().headingInvariant(fine)) {  // exactly flat under any sole there: its height
+    *usable = true;
+    return graph.map()->height()[fine];
+  }
+  const Foothold& f = graph.foothold(ix, iy, heading);
+  *usable = f.valid();
+  return f.z;
+}
+
 float DijkstraHeuristic::landingCost(FootstepGraph& graph, std::size_t cell, int group) {
   const float bound = cell_landing_[cell];
   if (std::isinf(bound) || cell_all_groups_[cell]) return bound;
@@ -351,7 +372,7 @@ bool DijkstraHeuristic::runLattice(FootstepGraph& graph, double time_budget, con
   const int width = lsize_x_, height = lsize_y_;
   std::size_t pops = 0;
   while (!heap_.empty()) {
-    const auto [key, node] = heap_.front();
+    const auto [key, node] = heap_.top();
     if (key > stop_key_) {
       frontier_ = key;
       return true;
@@ -362,8 +383,7 @@ bool DijkstraHeuristic::runLattice(FootstepGraph& graph, double time_budget, con
       frontier_ = key;  // every node not settled yet has H + hs >= key: still a lower bound
       return false;
     }
-    std::pop_heap(heap_.begin(), heap_.end(), std::greater<>());
-    heap_.pop_back();
+    heap_.pop();
     if (lattice_done_[node]) continue;  // stale entry
     lattice_done_[node] = true;
     ++settled_count_;
@@ -378,6 +398,8 @@ bool DijkstraHeuristic::runLattice(FootstepGraph& graph, double time_budget, con
     const int group = static_cast<int>(plane >> 1);
     const float through = landingCost(graph, c, group) + value;  // a step landing on this node, then its H
     if (std::isinf(through)) continue;  // no usable sole to land on
+    float z_node = 0.0f;
+    bool z_known = false;
     const int cx = static_cast<int>(c % static_cast<std::size_t>(width));
     const int cy = static_cast<int>(c / static_cast<std::size_t>(width));
     // Away from the border every predecessor is on the lattice: no bounds checks.
@@ -391,13 +413,22 @@ bool DijkstraHeuristic::runLattice(FootstepGraph& graph, double time_budget, con
       }
       const std::size_t from = static_cast<std::size_t>(static_cast<std::int64_t>(node) + step.node_delta);
       if (through < to_go[from]) {
+        const std::size_t from_cell = static_cast<std::size_t>(static_cast<std::int64_t>(c) - step.dy * width - step.dx);
+        if (step.stride_limited) {
+          // A long stride onto or off something higher or lower is not a step at all (as in the
+          // forward search); from a pose where no sole stands the check is left out.
+          bool usable = true;
+          if (!z_known) {
+            z_node = landingHeight(graph, c, group, &usable);
+            z_known = true;
+          }
+          const float z_from = landingHeight(graph, from_cell, step.group, &usable);
+          if (usable && !graph.stepHeightAllowed(z_from, z_node, step.forward)) continue;
+        }
         to_go[from] = through;
-        const float start_bound =
-            std::max(from_start[static_cast<std::size_t>(static_cast<std::int64_t>(c) - step.dy * width - step.dx)],
-                     turn_start[step.group]);
+        const float start_bound = std::max(from_start[from_cell], turn_start[step.group]);
         if (std::isinf(start_bound)) continue;  // the start cannot reach it: never needed
-        heap_.push_back({through + start_bound, static_cast<std::uint32_t>(from)});
-        std::push_heap(heap_.begin(), heap_.end(), std::greater<>());
+        heap_.push(through + start_bound, static_cast<std::uint32_t>(from));
       }
     }
   }
@@ -414,7 +445,19 @@ void DijkstraHeuristic::extendTo(FootstepGraph& graph, float key, double time_bu
 bool DijkstraHeuristic::build(FootstepGraph& graph, const GoalStance& goal, const std::array<FootPose2D, 2>& start,
                               double lattice_time_budget, const StopCheck& stop) {
   const auto started = std::chrono::steady_clock::now();
-  const bool fresh_levels = levels_graph_ != &graph || levels_stamp_ != graph.terrainStamp();
+  bool fresh_levels = levels_graph_ != &graph || levels_graph_id_ != graph.id() || levels_stamp_ != graph.terrainStamp();
+  kept_ = false;
+  bool altered = false;
+  if (fresh_levels && boundsStillHold(graph, &altered)) {
+    // A new map version or cost table that made nothing cheaper: every value stays a lower bound.
+    levels_stamp_ = graph.terrainStamp();
+    snapshot_.take(*graph.map());
+    levels_costs_ = graph.costEntries();
+    fresh_levels = false;
+    kept_ = true;
+    stale_ = stale_ || altered;
+  }
+  if (fresh_levels) stale_ = false;
   if (fresh_levels && !buildLevels(graph, stop)) return false;
   lattice_time_budget -= std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
   const bool lattice = graph.parameters().lattice_resolution > 0.0;

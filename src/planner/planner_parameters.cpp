@@ -32,6 +32,9 @@ std::string validate(const PlannerParameters& p) {
   const auto finite = [](double v) { return std::isfinite(v); };
   if (!finite(p.safety_weight) || p.safety_weight < 0.0) return "safety_weight must be finite and >= 0";
   if (!finite(p.heuristic_weight) || p.heuristic_weight < 1.0) return "heuristic_weight must be finite and >= 1";
+  if (!finite(p.stale_heuristic_weight) || p.stale_heuristic_weight < 1.0 || p.stale_heuristic_weight > 2.0) {
+    return "stale_heuristic_weight must be in [1, 2]";
+  }
   if (!finite(p.max_safety_cost) || p.max_safety_cost < 0.0) return "max_safety_cost must be finite and >= 0";
   if (!finite(p.heuristic_resolution) || p.heuristic_resolution < 0.02 || p.heuristic_resolution > 1.0) {
     return "heuristic_resolution must be in [0.02, 1] [m]";
@@ -51,6 +54,10 @@ std::string validate(const PlannerParameters& p) {
     return "goal_position_tolerance must be finite and > 0 [m]";
   }
   if (!finite(p.goal_yaw_tolerance) || p.goal_yaw_tolerance <= 0.0) return "goal_yaw_tolerance must be > 0 [rad]";
+  if (p.heading_count >= 4 && p.goal_yaw_tolerance < M_PI / p.heading_count) {
+    // Below half a heading bin a goal heading between two bins could not be reached at all.
+    return "goal_yaw_tolerance must be at least half a heading bin (pi / heading_count) [rad]";
+  }
   if (!finite(p.time_limit) || p.time_limit <= 0.0) return "time_limit must be finite and > 0 [s]";
   if (p.max_expansions == 0) return "max_expansions must be > 0";
   if (p.max_steps == 0 || p.max_steps > 65535) return "max_steps must be in [1, 65535]";
@@ -75,6 +82,7 @@ PlannerParameters parsePlannerParameters(const std::string& yaml_text, const std
     throw std::runtime_error(source_name + ": heuristic '" + heuristic + "' is not one of dijkstra, paper, step, none");
   }
   read("heuristic_weight", &p.heuristic_weight);
+  read("stale_heuristic_weight", &p.stale_heuristic_weight);
   read("max_safety_cost", &p.max_safety_cost);
   read("heuristic_resolution", &p.heuristic_resolution);
   read("lattice_resolution", &p.lattice_resolution);

@@ -121,6 +121,7 @@ TEST(PlannerOptimality, AStarCostEqualsExhaustiveDijkstra) {
     for (double w_s : {0.0, 1.0, 3.0}) {
       PlannerParameters p;
       p.heading_count = 18;
+      p.goal_yaw_tolerance = 0.2;  // over half of the 20 degree heading bin
       p.safety_weight = w_s;
       p.time_limit = 30.0;
       p.max_expansions = 5000000;
@@ -175,6 +176,7 @@ TEST(PlannerOptimality, HeuristicNeverExceedsTheTrueCostToGoOnThePlan) {
     const PlanRequest request = requestFor(scene, model);
     PlannerParameters p;
     p.heading_count = 18;
+    p.goal_yaw_tolerance = 0.2;  // over half of the 20 degree heading bin
     p.safety_weight = 1.0;
     FootstepPlanner planner(model, p);
     const PlanResult r = planner.plan(map, costs, request);
@@ -215,6 +217,7 @@ TEST(PlannerOptimality, LatticeBoundCutShortStaysBelowTheCompleteOneAndResumes) 
   const PlanRequest request = requestFor(scene, model);
   PlannerParameters p;
   p.heading_count = 18;
+  p.goal_yaw_tolerance = 0.2;  // over half of the 20 degree heading bin
   FootstepPlanner planner(model, p);
   const PlanResult r = planner.plan(map, costs, request);
   ASSERT_EQ(r.status, PlanStatus::kOk) << describe(r);
@@ -244,4 +247,171 @@ TEST(PlannerOptimality, LatticeBoundCutShortStaysBelowTheCompleteOneAndResumes) 
   }
   EXPECT_GE(checked, 3);
   RecordProperty("steps_below_complete_bound", lower);
+}
+
+TEST(PlannerOptimality, BoundsKeptAfterACostRoseAndRebuiltAfterOneFellStayOptimal) {
+  // A raised cost keeps the heuristic (every bound stays below the new cost-to-go); a lowered or
+  // forgotten one rebuilds it. Either way the replan costs what the exhaustive search finds, or at
+  // most the reported bound (stale_heuristic_weight) times that while the kept values are stale.
+  const FootstepModel model = smallModel();
+  int kept = 0, compared = 0;
+  for (const double stale_weight : {1.0, 1.05}) {
+  for (std::uint64_t seed : {1u, 2u, 3u, 4u}) {
+    const scenario::Scenario scene = smallMap(seed);
+    const terrain::TerrainMap map = terrain::rasterizeScenario(scene);
+    const PlanRequest request = requestFor(scene, model);
+    PlannerParameters p;
+    p.heading_count = 18;
+    p.goal_yaw_tolerance = 0.2;  // over half of the 20 degree heading bin
+    p.time_limit = 30.0;
+    p.max_expansions = 5000000;
+    p.obstacle_margin = 0.0;
+    p.stale_heuristic_weight = stale_weight;
+    FootstepPlanner planner(model, p);
+    terrain::SafetyCostTable costs = smallCosts();
+    const PlanResult first = planner.plan(map, costs, request);
+    if (first.status != PlanStatus::kOk) continue;
+    const auto replan = [&](const terrain::SafetyCostTable& table, bool expect_kept, const std::string& what) {
+      const PlanResult r = planner.plan(map, table, request);
+      const std::string name = "seed " + std::to_string(seed) + ", stale weight " + std::to_string(stale_weight) +
+                               ", " + what;
+      EXPECT_EQ(r.statistics.heuristic_kept, expect_kept) << name;
+      const double bound = expect_kept ? stale_weight : 1.0;
+      EXPECT_DOUBLE_EQ(r.statistics.suboptimality_bound, bound) << name;
+      FootstepGraph reference_graph(model, p);
+      std::size_t settled = 0;
+      const double optimum = exhaustiveDijkstra(reference_graph, map, table, request, &settled);
+      if (std::isinf(optimum)) {
+        EXPECT_NE(r.status, PlanStatus::kOk) << name;
+        return;
+      }
+      ASSERT_EQ(r.status, PlanStatus::kOk) << name << ": " << describe(r);
+      EXPECT_GE(r.statistics.path_cost, optimum - 1e-6) << name;
+      EXPECT_LE(r.statistics.path_cost, bound * optimum + 1e-6) << name;
+      expectValidPlan(r, request, model, p, map, table, name);
+      kept += r.statistics.heuristic_kept;
+      ++compared;
+    };
+    costs.set("floor", 0.9);  // every step on the floor costs more
+    costs.set("metal_frame", 1.5);
+    replan(costs, true, "floor and metal frame raised");
+    costs.set("sponge", 0.3);
+    replan(costs, false, "sponge lowered");
+    costs.erase("board");
+    replan(costs, false, "board forgotten");
+  }
+  }
+  EXPECT_GE(compared, 18);
+  EXPECT_GE(kept, 6);
+}
+
+TEST(PlannerOptimality, BoundsKeptAfterAFloorChangeNearTheStartRebuiltNearAFoothold) {
+  // Fig. 6: a 0.2 m patch of free floor beside the start raised by 1 cm (a new cloud) keeps the
+  // heuristic, the pit filled in beside the metal frame rebuilds it; each replan costs what a fresh
+  // (optimal) planner finds on the new map, within the reported bound.
+  const FootstepModel model = chidori();
+  const scenario::Scenario scene = planner_scenes::fig6();
+  const terrain::TerrainMap map = terrain::rasterizeScenario(scene, terrain::RasterOptions{0.02, 0.2});
+  const terrain::SafetyCostTable costs = planner_scenes::fig6Costs();
+  const PlanRequest request = requestFor(scene, model);
+  PlannerParameters p;
+  p.time_limit = 30.0;
+  FootstepPlanner planner(model, p);
+  ASSERT_EQ(planner.plan(map, costs, request).status, PlanStatus::kOk);
+  const auto edit = [](terrain::TerrainMap m, double x, double y, int cells, float dz, const std::string& label) {
+    int cx, cy;
+    m.cellAt(x, y, &cx, &cy);
+    const terrain::LabelId id = label.empty() ? terrain::kNoLabel : m.labelId(label);
+    for (int iy = cy; iy < cy + cells; ++iy) {
+      for (int ix = cx; ix < cx + cells; ++ix) {
+        m.height()[m.index(ix, iy)] += dz;
+        if (id != terrain::kNoLabel) m.label()[m.index(ix, iy)] = id;
+      }
+    }
+    m.touch();
+    return m;
+  };
+  const auto replan = [&](const terrain::TerrainMap& edited, bool expect_kept, const std::string& name) {
+    const PlanResult r = planner.plan(edited, costs, request);
+    FootstepPlanner fresh(model, p);
+    const PlanResult reference = fresh.plan(edited, costs, request);
+    EXPECT_EQ(r.statistics.heuristic_kept, expect_kept) << name;
+    EXPECT_DOUBLE_EQ(r.statistics.suboptimality_bound, expect_kept ? p.stale_heuristic_weight : 1.0) << name;
+    EXPECT_EQ(r.status, PlanStatus::kOk) << name << ": " << describe(r);
+    EXPECT_EQ(reference.status, PlanStatus::kOk) << name;
+    if (r.status == PlanStatus::kOk && reference.status == PlanStatus::kOk) {
+      EXPECT_GE(r.statistics.path_cost, reference.statistics.path_cost - 1e-6) << name;
+      EXPECT_LE(r.statistics.path_cost, r.statistics.suboptimality_bound * reference.statistics.path_cost + 1e-6)
+          << name;
+      expectValidPlan(r, request, model, p, edited, costs, name);
+    }
+    return r;
+  };
+  const terrain::TerrainMap raised = edit(map, -0.3, 0.3, 10, 0.01f, "");
+  const PlanResult near_start = replan(raised, true, "floor patch beside the start");
+  // The pit between the floor and the metal frame filled up to the floor: a cheaper crossing.
+  const terrain::TerrainMap filled = edit(map, 1.1, 0.3, 15, 0.0f, "floor");
+  const PlanResult bridged = replan(filled, false, "pit filled beside the metal frame");
+  EXPECT_LE(bridged.statistics.path_cost, near_start.statistics.path_cost + 1e-6);
+}
+
+TEST(PlannerOptimality, NewParametersNeverKeepTheOldBounds) {
+  // Bounds built with w_s = 0 are far below the cost-to-go with w_s = 1: after setParameters the
+  // heuristic starts afresh (even when the new graph lands at the old one's address).
+  const FootstepModel model = chidori();
+  const scenario::Scenario scene = planner_scenes::fig6();
+  const terrain::TerrainMap map = terrain::rasterizeScenario(scene, terrain::RasterOptions{0.02, 0.2});
+  const terrain::SafetyCostTable costs = planner_scenes::fig6Costs();
+  const PlanRequest request = requestFor(scene, model);
+  PlannerParameters p;
+  p.time_limit = 30.0;
+  FootstepPlanner fresh(model, p);
+  const PlanResult reference = fresh.plan(map, costs, request);
+  ASSERT_EQ(reference.status, PlanStatus::kOk);
+  PlannerParameters off = p;
+  off.safety_weight = 0.0;
+  FootstepPlanner planner(model, off);
+  ASSERT_EQ(planner.plan(map, costs, request).status, PlanStatus::kOk);
+  for (int i = 0; i < 3; ++i) {  // back and forth: graphs may reuse freed addresses
+    ASSERT_TRUE(planner.setParameters(i % 2 == 0 ? p : off));
+    const PlanResult r = planner.plan(map, costs, request);
+    ASSERT_EQ(r.status, PlanStatus::kOk) << i;
+    EXPECT_FALSE(r.statistics.heuristic_kept) << i;
+    EXPECT_DOUBLE_EQ(r.statistics.suboptimality_bound, 1.0) << i;
+    if (i % 2 == 0) {
+      EXPECT_NEAR(r.statistics.path_cost, reference.statistics.path_cost, 1e-6) << i;
+      EXPECT_EQ(r.statistics.expansions, reference.statistics.expansions) << i;
+    }
+  }
+}
+
+TEST(PlannerOptimality, AChangeWithinAStrideOfAHeightStepRebuilds) {
+  // The exact lattice steps drop long strides between footholds of different heights, so a free
+  // floor change within a stride of a 5 cm floor-coloured plateau rebuilds the heuristic; the
+  // replan costs what a fresh planner finds.
+  const FootstepModel model = chidori();
+  scenario::Scenario scene = planner_scenes::fig6();
+  scene.objects.push_back(planner_scenes::box("plateau", "floor", 0.9, -0.9, 0.8, 0.8, 0.05));
+  const terrain::TerrainMap map = terrain::rasterizeScenario(scene, terrain::RasterOptions{0.02, 0.2});
+  const terrain::SafetyCostTable costs = planner_scenes::fig6Costs();
+  const PlanRequest request = requestFor(scene, model);
+  PlannerParameters p;
+  p.time_limit = 30.0;
+  FootstepPlanner planner(model, p);
+  ASSERT_EQ(planner.plan(map, costs, request).status, PlanStatus::kOk);
+  // A 0.2 m patch of the plateau's top lowered to the floor, 0.3 m inside its edge.
+  terrain::TerrainMap edited = map;
+  int cx, cy;
+  ASSERT_TRUE(edited.cellAt(0.8, -0.9, &cx, &cy));
+  for (int iy = cy; iy < cy + 10; ++iy) {
+    for (int ix = cx; ix < cx + 10; ++ix) edited.height()[edited.index(ix, iy)] = 0.0f;
+  }
+  edited.touch();
+  const PlanResult r = planner.plan(edited, costs, request);
+  EXPECT_FALSE(r.statistics.heuristic_kept);
+  FootstepPlanner fresh(model, p);
+  const PlanResult reference = fresh.plan(edited, costs, request);
+  ASSERT_EQ(r.status, PlanStatus::kOk) << describe(r);
+  ASSERT_EQ(reference.status, PlanStatus::kOk);
+  EXPECT_NEAR(r.statistics.path_cost, reference.statistics.path_cost, 1e-6);
 }

@@ -31,11 +31,15 @@
 #pragma once
 
 #include "safe_locomotion/planner/footstep_graph.hpp"
+#include "safe_locomotion/planner/radix_heap.hpp"
+#include "safe_locomotion/terrain/terrain_change.hpp"
 
 #include <algorithm>
 #include <array>
 #include <functional>
 #include <limits>
+#include <map>
+#include <string>
 #include <utility>
 #include <vector>
 
@@ -129,6 +133,12 @@ class DijkstraHeuristic {
   std::size_t latticeNodeCount() const { return lattice_to_go_.size(); }
   /// True when the last build() reused the cost-to-go of the previous one (same terrain and goal).
   bool reused() const { return reused_; }
+  /// True when the last build() kept the previous bounds across a terrain change (a new map version
+  /// or cost table) that made nothing cheaper (heuristic_reuse.cpp).
+  bool keptAcrossChange() const { return kept_; }
+  /// True while the values were kept across a terrain change that altered the map or the costs:
+  /// still lower bounds, but no longer exact where something rose (until the next rebuild).
+  bool stale() const { return stale_; }
 
  private:
   /// A coarse lattice step: cell offsets and the target heading group.
@@ -137,6 +147,10 @@ class DijkstraHeuristic {
     std::int16_t dy;
     std::int16_t group;
     std::int32_t node_delta;  ///< predecessor's node index minus the node's
+    float forward;            ///< the step's stride in the stance foot's frame [m] (exact steps only)
+    /// An exact step (lattice cell = map cell, one heading per group) longer than the envelope's
+    /// stride-with-height limit: allowed only between footholds of about the same height.
+    bool stride_limited;
   };
 
   /// One plane of cells per (heading group, leg): a node's predecessors lie in the few planes of
@@ -148,6 +162,14 @@ class DijkstraHeuristic {
   }
   /// False when `stop` interrupted it (the levels are then marked stale).
   bool buildLevels(FootstepGraph& graph, const StopCheck& stop);
+  /// True when every bound of the last build is still a lower bound on the graph's current terrain:
+  /// the costs only rose, and every map cell whose change a sole there could see held a bound at the
+  /// least possible landing cost (1) and no unusable heading (heuristic_reuse.cpp).
+  /// `altered` tells whether the map's content or the costs differ at all.
+  bool boundsStillHold(const FootstepGraph& graph, bool* altered) const;
+  /// True when the old terrain is level (within half the envelope's height-change threshold) over
+  /// every foothold a step can reach from a sole within `window` cells of a changed cell.
+  bool levelAround(const FootstepGraph& graph, const std::vector<std::size_t>& changed, int window) const;
   /// hs of a lattice node: the larger of its cell's bound and its heading's turning bound [-].
   float startBound(std::size_t node) const {
     const std::size_t cells = static_cast<std::size_t>(lsize_x_) * static_cast<std::size_t>(lsize_y_);
@@ -162,6 +184,9 @@ class DijkstraHeuristic {
   void boundFromStart(FootstepGraph& graph, const std::array<FootPose2D, 2>& start);
   /// Runs (or resumes) it; false when the budget [s] ran out before its stop.
   bool runLattice(FootstepGraph& graph, double time_budget, const StopCheck& stop);
+  /// Height [m] of the foothold of exact lattice node (map cell `cell`, heading `heading`); `usable`
+  /// false when none can be stood on there.
+  float landingHeight(FootstepGraph& graph, std::size_t cell, int heading, bool* usable) const;
   /// The least cost 1 + w_s * c_s of landing with a sole of heading group `group` centred in
   /// lattice cell `cell` [-]; infinity when none is usable (evaluated once, when first asked).
   float landingCost(FootstepGraph& graph, std::size_t cell, int group);
@@ -171,7 +196,12 @@ class DijkstraHeuristic {
 
   static constexpr int kLevels = 4;  ///< cost levels per coarse cell
   std::uint64_t levels_stamp_{0};
+  terrain::TerrainSnapshot snapshot_;            ///< the map the bounds were built on (or last kept for)
+  std::map<std::string, double> levels_costs_;   ///< and its cost table
+  bool kept_{false};
+  bool stale_{false};
   const FootstepGraph* levels_graph_{nullptr};
+  std::uint64_t levels_graph_id_{0};              ///< its id(): a new graph at the same address is another graph
   int m_{5};                         ///< fine cells per coarse cell edge
   double fine_resolution_{0.02};
   int fine_x_{0};
@@ -208,7 +238,7 @@ class DijkstraHeuristic {
   std::vector<float> lattice_to_go_;      ///< per coarse lattice node: H with landing cost 1 + w_s * s
   std::vector<bool> lattice_done_;        ///< settled nodes: lattice_to_go_ is exact there
   std::size_t settled_count_{0};          ///< set bits of lattice_done_
-  std::vector<std::pair<float, std::uint32_t>> heap_;  ///< the search's queue: (H + hs, node), min first
+  RadixHeap heap_;                        ///< the search's queue: (H + hs, node), least first (keys never drop)
   std::vector<float> cell_start_;         ///< per lattice cell: hs, bound of the cost from the start to land there
   std::vector<float> turn_start_;         ///< per heading group: landings needed to turn a foot there from the start
   float frontier_{0.0f};                  ///< least key left in the queue when the search stopped

@@ -26,6 +26,10 @@ struct PlannerParameters {
   double safety_weight{1.0};           ///< w_s [-], >= 0
   HeuristicMode heuristic{HeuristicMode::kDijkstra};
   double heuristic_weight{1.0};        ///< epsilon >= 1 of weighted A*: cost <= epsilon * optimal
+  /// epsilon (at least) while the heuristic is kept across a cost rise or a map change: its values
+  /// may then lie below the new cost-to-go, and with epsilon 1 A* expands every plan that was
+  /// optimal before; cost <= epsilon * optimal, in [1, 2]
+  double stale_heuristic_weight{1.05};
   double max_safety_cost{10.0};        ///< c_max: footholds above it are never used [-]
   double heuristic_resolution{0.1};    ///< cell of the heuristic's Dijkstra grid [m]
   /// dijkstra mode: cell of the backward Dijkstra over the coarse lattice (cell x heading x leg) [m];
@@ -44,7 +48,9 @@ struct PlannerParameters {
   int heading_count{36};               ///< discrete headings (36 = 10 deg, so +-20 deg turns are exact)
   // --- goal ---
   double goal_position_tolerance{0.05};  ///< [m]
-  double goal_yaw_tolerance{0.2};        ///< [rad]
+  /// [rad]; just over half a heading bin (5 deg at 36 headings): both final feet stand at the
+  /// lattice headings nearest the goal heading (0.2 let the foot before the closing step end 10 deg off)
+  double goal_yaw_tolerance{0.1};
   // --- limits per request (defaults when the request gives 0) ---
   double time_limit{1.0};              ///< [s]
   std::uint32_t max_expansions{200000};
