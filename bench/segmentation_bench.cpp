@@ -1,14 +1,16 @@
 // Segmentation and mapping benchmark (run from the package root of a Release build): the shipped
 // model at 320x256 on 1 and 2 OpenCV threads, the end-to-end latency from image to labelled cloud,
 // mIoU on the shipped held-out test subset, and the semantic OctoMap's insertion time per cloud of
-// the Fig. 9 scene (ray decimation 4, against every endpoint's ray as the baseline in the same run).
-// Prints medians and ratios; the last line is key=value pairs.
+// the Fig. 9 scene, against the baseline in the same run: OctoMap's own discretized insertPointCloud
+// (one ray per endpoint voxel, cut at max_range) with a label vote per point, which is how the map
+// inserted before, profiled stage by stage. Prints medians and ratios; the last line is key=value pairs.
 #include "safe_locomotion/mapping/semantic_octomap.hpp"
 #include "safe_locomotion/perception/labelled_cloud.hpp"
 #include "safe_locomotion/perception/material_segmenter.hpp"
 #include "safe_locomotion/scenario/scenario.hpp"
 #include "safe_locomotion/sim/simulator.hpp"
 
+#include <octomap/OcTree.h>
 #include <opencv2/imgcodecs.hpp>
 #include <pcl/common/transforms.h>
 
@@ -17,6 +19,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <string>
+#include <unordered_map>
 #include <vector>
 
 using namespace safe_locomotion;
@@ -56,17 +59,99 @@ std::vector<Sample> testSubset() {
   return out;
 }
 
-// Median frame time [ms] of `frames` segmentations cycling through the subset.
-double frameMs(perception::MaterialSegmenter& s, const std::vector<Sample>& images, int frames) {
-  std::vector<double> ms;
+struct FrameTimes {
+  double frame{0.0};    ///< median time of a whole segment() [ms]
+  double network{0.0};  ///< of which input blob and forward pass (median) [ms]
+};
+
+// Medians of `frames` segmentations cycling through the subset.
+FrameTimes frameMs(perception::MaterialSegmenter& s, const std::vector<Sample>& images, int frames) {
+  std::vector<double> ms, network;
   perception::Segmentation out;
   for (int i = 0; i < frames; ++i) {
     const double t0 = now_ms();
     s.segment(images[i % images.size()].bgr, true, out);
     ms.push_back(now_ms() - t0);
+    network.push_back(out.inference_ms);
   }
-  return median(ms);
+  return {median(ms), median(network)};
 }
+
+// The baseline insertion, stage by stage [ms].
+struct BaselineTimes {
+  double rays{0}, misses{0}, hits{0}, inner{0}, votes{0};
+  double total() const { return rays + misses + hits + inner + votes; }
+};
+
+// How the map inserted a cloud before (the baseline): OctoMap's discretized insertion (one ray per
+// endpoint voxel through computeUpdate, cut at max_range, a hit wins over a miss), lazy updates and
+// one updateInnerOccupancy, then a label vote and the height of every point in its voxel's entry.
+class BaselineMap {
+ public:
+  BaselineMap(double resolution, double max_range, std::size_t classes)
+      : tree_(resolution), max_range_(max_range), classes_(classes) {
+    tree_.setProbHit(0.7);
+    tree_.setProbMiss(0.4);
+  }
+  BaselineTimes insert(const pcl::PointCloud<pcl::PointXYZL>& cloud, const Eigen::Vector3d& origin) {
+    BaselineTimes t;
+    double t0 = now_ms();
+    const octomap::point3d o(static_cast<float>(origin.x()), static_cast<float>(origin.y()),
+                             static_cast<float>(origin.z()));
+    octomap::Pointcloud scan;
+    octomap::KeySet endpoints;
+    for (const pcl::PointXYZL& p : cloud) {
+      const octomap::OcTreeKey key = tree_.coordToKey(p.x, p.y, p.z);
+      if (endpoints.insert(key).second) scan.push_back(tree_.keyToCoord(key));
+    }
+    octomap::KeySet free_cells, occupied_cells;
+    tree_.computeUpdate(scan, o, free_cells, occupied_cells, max_range_);
+    t.rays = now_ms() - t0;
+    t0 = now_ms();
+    for (const octomap::OcTreeKey& key : free_cells) {
+      if (occupied_cells.count(key)) continue;
+      const octomap::OcTreeNode* node = tree_.updateNode(key, false, true);
+      if (node && !tree_.isNodeOccupied(node)) labels_.erase(key);
+    }
+    t.misses = now_ms() - t0;
+    t0 = now_ms();
+    for (const octomap::OcTreeKey& key : occupied_cells) tree_.updateNode(key, true, true);
+    t.hits = now_ms() - t0;
+    t0 = now_ms();
+    tree_.updateInnerOccupancy();
+    t.inner = now_ms() - t0;
+    t0 = now_ms();
+    const double max2 = max_range_ * max_range_;
+    for (const pcl::PointXYZL& p : cloud) {
+      if ((octomap::point3d(p.x, p.y, p.z) - o).norm_sq() > max2) continue;
+      Entry& e = labels_[tree_.coordToKey(p.x, p.y, p.z)];
+      if (e.votes.empty()) e.votes.assign(classes_, 0.0f);
+      e.votes[p.label] += 1.0f;
+      e.z_sum += p.z;
+      e.z_weight += 1.0;
+      double total = 0.0;
+      for (float x : e.votes) total += x;
+      if (total > 50.0) {
+        const double f = 50.0 / total;
+        for (float& x : e.votes) x = static_cast<float>(x * f);
+        e.z_sum *= f;
+        e.z_weight *= f;
+      }
+    }
+    t.votes = now_ms() - t0;
+    return t;
+  }
+
+ private:
+  struct Entry {
+    std::vector<float> votes;
+    double z_sum{0.0}, z_weight{0.0};
+  };
+  octomap::OcTree tree_;
+  double max_range_;
+  std::size_t classes_;
+  std::unordered_map<octomap::OcTreeKey, Entry, octomap::OcTreeKey::KeyHash> labels_;
+};
 
 }  // namespace
 
@@ -77,14 +162,16 @@ int main() {
       std::fprintf(stderr, "segmentation_bench: no test/perception/data/test_subset (run from the package root)\n");
       return 2;
     }
-    constexpr int kFrames = 40;
-    double ms1, ms2, miou = 0.0;
+    constexpr int kFrames = 100;
+    FrameTimes t1, t2;
+    double miou = 0.0;
     {
       perception::MaterialSegmenter one(shipped(1));
-      ms1 = frameMs(one, images, kFrames);
+      t1 = frameMs(one, images, kFrames);
     }
     perception::MaterialSegmenter two(shipped(2));
-    ms2 = frameMs(two, images, kFrames);
+    t2 = frameMs(two, images, kFrames);
+    const double ms1 = t1.frame, ms2 = t2.frame;
     {  // mIoU on the shipped held-out subset
       const int classes = static_cast<int>(two.classNames().size());
       std::vector<double> inter(classes, 0.0), uni(classes, 0.0);
@@ -104,6 +191,9 @@ int main() {
     }
     std::printf("segmentation 320x256: 1 thread %.1f ms (%.1f fps), 2 threads %.1f ms (%.1f fps), ratio %.2f\n", ms1,
                 1000.0 / ms1, ms2, 1000.0 / ms2, ms1 / ms2);
+    std::printf("  of a frame: input blob + forward %.1f ms (1 thread) / %.1f ms (2 threads), argmax + softmax + "
+                "copies %.1f / %.1f ms\n",
+                t1.network, t2.network, t1.frame - t1.network, t2.frame - t2.network);
     std::printf("mIoU on %zu held-out test images: %.4f\n", images.size(), miou);
 
     // Fig. 9 from the start stance: both cameras' frames, their labelled clouds in the map frame.
@@ -141,32 +231,50 @@ int main() {
     std::printf("image to labelled cloud (2 threads): %.1f ms median\n", median(e2e));
 
     // Insertion: first look, then 10 more looks of both cameras (the robot standing, as in a check).
-    auto insertion = [&](int decimation, double* first_ms) {
-      mapping::SemanticMapParameters p;
-      p.ray_decimation = decimation;
-      mapping::SemanticOctoMap map(p, two.classNames());
-      std::vector<double> ms;
-      *first_ms = 0.0;
-      for (int look = 0; look < 11; ++look) {
-        for (std::size_t c = 0; c < clouds.size(); ++c) {
-          const double t = map.insert(clouds[c], origins[c]).milliseconds;
-          if (look == 0) *first_ms += t / clouds.size();
-          else ms.push_back(t);
+    constexpr int kLooks = 11;
+    std::vector<double> ours_ms, base_ms;
+    double ours_first = 0.0, base_first = 0.0;
+    BaselineTimes base_stages;  // medians per stage over the later looks
+    std::vector<BaselineTimes> stages;
+    std::size_t hit_voxels = 0;
+    {
+      mapping::SemanticOctoMap map({}, two.classNames());
+      BaselineMap base(0.02, mapping::SemanticMapParameters().max_range, two.classNames().size());
+      for (int look = 0; look < kLooks; ++look) {
+        for (std::size_t c = 0; c < clouds.size(); ++c) {  // alternate, so that load hits both alike
+          const mapping::InsertReport r = map.insert(clouds[c], origins[c]);
+          const BaselineTimes b = base.insert(clouds[c], origins[c]);
+          if (look == 0) {
+            ours_first += r.milliseconds / clouds.size();
+            base_first += b.total() / clouds.size();
+            hit_voxels += r.hit_voxels;
+          } else {
+            ours_ms.push_back(r.milliseconds);
+            base_ms.push_back(b.total());
+            stages.push_back(b);
+          }
         }
       }
-      return median(ms);
+    }
+    auto stage = [&](double BaselineTimes::*field) {
+      std::vector<double> v;
+      for (const BaselineTimes& b : stages) v.push_back(b.*field);
+      return median(v);
     };
-    double first_base, first_ours;
-    const double base_ms = insertion(1, &first_base);
-    const double ours_ms = insertion(4, &first_ours);
+    base_stages = {stage(&BaselineTimes::rays), stage(&BaselineTimes::misses), stage(&BaselineTimes::hits),
+                   stage(&BaselineTimes::inner), stage(&BaselineTimes::votes)};
     std::size_t points = 0;
     for (const auto& c : clouds) points += c.size();
-    std::printf("map insertion per cloud (%zu points on average): every ray %.1f ms (first look %.1f), decimation 4 "
-                "%.1f ms (first look %.1f), ratio %.2f\n",
-                points / clouds.size(), base_ms, first_base, ours_ms, first_ours, base_ms / ours_ms);
+    const double ours = median(ours_ms), base = median(base_ms);
+    std::printf("map insertion per cloud (%zu points, %zu hit voxels on average): ours %.1f ms (first look %.1f), "
+                "baseline %.1f ms (first look %.1f), ratio %.1f\n",
+                points / clouds.size(), hit_voxels / clouds.size(), ours, ours_first, base, base_first, base / ours);
+    std::printf("  baseline stages (median of later looks): rays %.1f ms, misses %.1f, hits %.1f, inner nodes %.1f, "
+                "votes per point %.1f\n",
+                base_stages.rays, base_stages.misses, base_stages.hits, base_stages.inner, base_stages.votes);
     std::printf("fps_1thread=%.1f fps_2threads=%.1f miou=%.4f map_insert_ms=%.1f e2e_ms=%.1f map_insert_first_ms=%.1f "
-                "map_insert_every_ray_ms=%.1f\n",
-                1000.0 / ms1, 1000.0 / ms2, miou, ours_ms, median(e2e), first_ours, base_ms);
+                "map_insert_baseline_ms=%.1f\n",
+                1000.0 / ms1, 1000.0 / ms2, miou, std::max(ours, ours_first), median(e2e), ours_first, base);
   } catch (const std::exception& e) {
     std::fprintf(stderr, "segmentation_bench: %s\n", e.what());
     return 1;

@@ -3,16 +3,25 @@
 find_package(octomap REQUIRED)
 include_directories(SYSTEM ${OCTOMAP_INCLUDE_DIRS})  # the mapping headers use OctoMap types
 
-add_library(${PROJECT_NAME}_mapping src/mapping/semantic_octomap.cpp)
+add_library(${PROJECT_NAME}_mapping src/mapping/direction_range_image.cpp src/mapping/semantic_octomap.cpp
+            src/mapping/terrain_gap_fill.cpp)
 target_include_directories(${PROJECT_NAME}_mapping PUBLIC ${CORE_INCLUDE_DIRS})
 target_link_libraries(${PROJECT_NAME}_mapping PUBLIC ${PROJECT_NAME}_terrain ${OCTOMAP_LIBRARIES} ${PCL_LIBRARIES})
 
 if(CATKIN_ENABLE_TESTING)
-  catkin_add_gtest(test_semantic_octomap test/mapping/test_semantic_octomap.cpp WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
-  target_link_libraries(test_semantic_octomap ${PROJECT_NAME}_mapping)
-  # The whole chain on the Fig. 9 scene: sim cameras -> segmenter -> labelled clouds -> map -> terrain.
-  catkin_add_gtest(test_fig9_first_look test/mapping/test_fig9_first_look.cpp WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+  foreach(mapping_test test_direction_range_image test_semantic_octomap test_terrain_gap_fill)
+    catkin_add_gtest(${mapping_test} test/mapping/${mapping_test}.cpp WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+    target_link_libraries(${mapping_test} ${PROJECT_NAME}_mapping)
+  endforeach()
+  # The whole chain on the Fig. 9 scene: sim cameras -> segmenter -> labelled clouds -> map -> terrain
+  # (its labels against the ground truth), and the planner's choices on that terrain.
+  catkin_add_gtest(test_fig9_first_look test/mapping/test_fig9_first_look.cpp test/mapping/first_look.cpp
+                   WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
   target_link_libraries(test_fig9_first_look ${PROJECT_NAME}_mapping ${PROJECT_NAME}_perception ${PROJECT_NAME}_sim)
+  catkin_add_gtest(test_fig9_perceived_plan test/mapping/test_fig9_perceived_plan.cpp test/mapping/first_look.cpp
+                   WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+  target_link_libraries(test_fig9_perceived_plan ${PROJECT_NAME}_mapping ${PROJECT_NAME}_perception ${PROJECT_NAME}_sim
+                        ${PROJECT_NAME}_planner)
 endif()
 
 install(TARGETS ${PROJECT_NAME}_mapping

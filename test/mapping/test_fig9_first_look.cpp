@@ -2,15 +2,10 @@
 // chain: simulated RGBD frames of both cameras -> the shipped segmentation model -> labelled clouds
 // (robot pixels excluded) -> the semantic OctoMap -> the planner's 2.5D terrain. The foothold cells
 // (sponge and metal frame in the scenario) that the map holds carry their true label for >= 95 %.
-#include "safe_locomotion/mapping/semantic_octomap.hpp"
-#include "safe_locomotion/perception/labelled_cloud.hpp"
-#include "safe_locomotion/perception/material_segmenter.hpp"
-#include "safe_locomotion/scenario/scenario.hpp"
-#include "safe_locomotion/sim/simulator.hpp"
+#include "first_look.hpp"
 #include "safe_locomotion/terrain/scenario_rasterizer.hpp"
 
 #include <gtest/gtest.h>
-#include <pcl/common/transforms.h>
 
 #include <cmath>
 #include <cstdio>
@@ -21,40 +16,10 @@ namespace {
 
 TEST(Fig9FirstLook, FootholdCellsCarryTheirTrueLabel) {
   const scenario::Scenario scene = scenario::loadScenario("config/worlds/fig9.yaml");
-  sim::SimConfig config;
-  config.cameras_enabled = false;  // rendered on demand below
-  sim::Simulator sim(sim::RobotModel::fromFile("urdf/chidori.urdf"), config, scene);
-  sim.run(0.2);  // settled on its soles
-
-  perception::SegmenterConfig seg;
-  seg.model_path = "models/material_fcn8s.onnx";
-  seg.threads = 2;
-  perception::loadModelDescription("models/material_fcn8s.yaml", seg);
-  perception::MaterialSegmenter segmenter(seg);
-  perception::CloudOptions cloud_options;
-  cloud_options.excluded_classes = {segmenter.classIndex("robot"), segmenter.classIndex("unknown")};
-  cloud_options.margin_classes = {segmenter.classIndex("robot")};
-  cloud_options.max_depth = 4.0;
-  mapping::SemanticOctoMap map({}, segmenter.classNames());
-
+  const mapping_test::FirstLook look = mapping_test::lookFromStart(scene);
+  const mapping::SemanticOctoMap& map = *look.map;
   double insert_ms = 0.0;
-  for (std::size_t camera = 0; camera < sim.cameraCount(); ++camera) {
-    sim.renderCamera(camera);
-    const sim::CameraFrame& f = sim.cameraFrame(camera);
-    const int w = f.intrinsics.width, h = f.intrinsics.height;
-    const cv::Mat rgb(h, w, CV_8UC3, const_cast<std::uint8_t*>(f.rgb.data()));
-    const cv::Mat depth(h, w, CV_32FC1, const_cast<float*>(f.depth.data()));
-    perception::Segmentation s;
-    segmenter.segment(rgb, false, s);
-    const auto cloud = perception::labelledCloud(depth, s.labels, s.confidence,
-                                                 {f.intrinsics.fx, f.intrinsics.fy, f.intrinsics.cx, f.intrinsics.cy},
-                                                 cloud_options);
-    pcl::PointCloud<pcl::PointXYZL> in_map;
-    pcl::transformPointCloud(*cloud, in_map, f.world_from_optical.matrix().cast<float>());
-    const mapping::InsertReport report = map.insert(in_map, f.world_from_optical.translation());
-    insert_ms += report.milliseconds;
-    std::printf("camera %zu: %zu points, inserted in %.1f ms\n", camera, report.points, report.milliseconds);
-  }
+  for (const mapping::InsertReport& r : look.inserts) insert_ms += r.milliseconds;
 
   const terrain::TerrainMap truth = terrain::rasterizeScenario(scene);
   terrain::GridGeometry g;

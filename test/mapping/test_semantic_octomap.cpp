@@ -1,6 +1,7 @@
 // Semantic OctoMap: a seen floor becomes terrain at its height with its label, a foothold that
 // disappears is cleared by the rays that now pass through it, the robot's voxels are not terrain,
-// labels follow the majority of votes, and bad input is refused.
+// labels follow the majority of votes, a grazing view keeps the floor, a stance sole is support,
+// and bad input is refused.
 #include "safe_locomotion/mapping/semantic_octomap.hpp"
 
 #include <gtest/gtest.h>
@@ -88,11 +89,34 @@ TEST(SemanticOctoMap, VanishedFootholdIsClearedByRayCasting) {
   ASSERT_EQ(labelAt(terrain, 0.9, 0.0), "sponge");
   pcl::PointCloud<pcl::PointXYZL> after;
   addSquare(after, 0.3, 1.4, -0.4, 0.4, 0.0, kFloor);
-  for (int frame = 0; frame < 4; ++frame) map.insert(after, kSensor);
+  std::size_t cleared = 0;
+  for (int frame = 0; frame < 4; ++frame) cleared += map.insert(after, kSensor).cleared_voxels;
+  EXPECT_GT(cleared, 100u) << "the sponge's ~110 voxels get misses";
   map.extractTerrain(terrain, -0.2, 0.5);
   EXPECT_NEAR(heightAt(terrain, 0.9, 0.0), 0.0, 0.005);
   EXPECT_EQ(labelAt(terrain, 0.9, 0.0), "floor");
   EXPECT_EQ(map.labelsAt({0.9, 0.0, 0.11}), nullptr);
+}
+
+// Later scans that see the floor at a grazing angle (and hit only some of its voxels) pass through
+// the voxels of the floor they end on: none of those may be cleared.
+TEST(SemanticOctoMap, FloorSeenAtAGrazingAngleStays) {
+  SemanticOctoMap map({}, kClasses);
+  pcl::PointCloud<pcl::PointXYZL> near;
+  addSquare(near, 0.0, 1.45, -0.45, 0.45, 0.0, kFloor);
+  map.insert(near, kSensor);
+  terrain::TerrainMap terrain = region();
+  const std::size_t before = map.extractTerrain(terrain, -0.2, 0.5);
+  ASSERT_GT(before, 3000u);
+  pcl::PointCloud<pcl::PointXYZL> sparse;  // every 5 cm: most voxels get no hit from these scans
+  addSquare(sparse, 0.0, 1.45, -0.45, 0.45, 0.0, kFloor, 0.05);
+  std::size_t cleared = 0;
+  for (const Eigen::Vector3d& sensor : {Eigen::Vector3d(-2.0, 0.0, 0.5), Eigen::Vector3d(-1.0, 0.3, 0.35)}) {
+    for (int frame = 0; frame < 3; ++frame) cleared += map.insert(sparse, sensor).cleared_voxels;
+  }
+  EXPECT_EQ(cleared, 0u);
+  EXPECT_EQ(map.extractTerrain(terrain, -0.2, 0.5), before);
+  EXPECT_NEAR(heightAt(terrain, 1.0, 0.2), 0.0, 0.005);
 }
 
 TEST(SemanticOctoMap, RobotVoxelsAreNotTerrainAndMajorityLabelWins) {
@@ -119,12 +143,57 @@ TEST(SemanticOctoMap, RobotVoxelsAreNotTerrainAndMajorityLabelWins) {
   EXPECT_NEAR(terrain.confidence()[terrain.index(ix, iy)], 2.0 / 3.0, 1e-5);
 }
 
+// The ground under a stance sole is support of the material seen around it (none seen: no
+// material); a later scan of it adds its own label.
+TEST(SemanticOctoMap, StanceSoleIsSupportOfTheMaterialAroundIt) {
+  SemanticOctoMap map({}, kClasses);
+  Eigen::Isometry3d sole = Eigen::Isometry3d::Identity();
+  sole.translate(Eigen::Vector3d(0.5, 0.1, 0.0));
+  sole.rotate(Eigen::AngleAxisd(0.3, Eigen::Vector3d::UnitZ()));
+  EXPECT_GT(map.addStanceSole(sole, 0.22, 0.13), 60u);
+  EXPECT_EQ(map.labelledVoxels(), 0u) << "nothing seen around it: no material";
+  terrain::TerrainMap terrain = region();
+  const std::size_t cells = map.extractTerrain(terrain, -0.2, 0.5);
+  EXPECT_NEAR(static_cast<double>(cells), 0.22 * 0.13 / (0.02 * 0.02), 20.0);
+  EXPECT_NEAR(heightAt(terrain, 0.5, 0.1), 0.0, 1e-6) << "the top of the voxels below the sole plane";
+  EXPECT_EQ(labelAt(terrain, 0.5, 0.1), "");
+  const Eigen::Vector3d toe = sole * Eigen::Vector3d(0.10, 0.0, 0.0);
+  EXPECT_FALSE(std::isnan(heightAt(terrain, toe.x(), toe.y())));
+  EXPECT_TRUE(std::isnan(heightAt(terrain, 0.5, 0.3))) << "beside the sole";
+  pcl::PointCloud<pcl::PointXYZL> seen;
+  addSquare(seen, 0.4, 0.6, 0.0, 0.2, 0.0, kFloor);
+  map.insert(seen, kSensor);
+  map.extractTerrain(terrain, -0.2, 0.5);
+  EXPECT_EQ(labelAt(terrain, 0.5, 0.1), "floor");
+  // Standing in the middle of seen sponge: the sole's unseen voxels take the sponge's material.
+  SemanticOctoMap on_sponge({}, kClasses);
+  pcl::PointCloud<pcl::PointXYZL> around;
+  addSquare(around, 0.2, 0.8, -0.3, 0.3, 0.05, kSponge);
+  on_sponge.insert(around, kSensor);
+  Eigen::Isometry3d raised = Eigen::Isometry3d::Identity();
+  raised.translate(Eigen::Vector3d(0.5, -0.3, 0.05));  // half of it beyond the seen square
+  on_sponge.addStanceSole(raised, 0.22, 0.13);
+  on_sponge.extractTerrain(terrain, -0.2, 0.5);
+  EXPECT_EQ(labelAt(terrain, 0.5, -0.33), "sponge");
+  EXPECT_NEAR(heightAt(terrain, 0.5, -0.33), 0.05, 1e-6) << "where the sole stands";
+  sole(0, 3) = NAN;
+  EXPECT_THROW(map.addStanceSole(sole, 0.22, 0.13), std::invalid_argument);
+  EXPECT_THROW(map.addStanceSole(Eigen::Isometry3d::Identity(), 0.0, 0.13), std::invalid_argument);
+  EXPECT_THROW(map.addStanceSole(Eigen::Isometry3d::Identity(), 0.22, 2.0), std::invalid_argument);
+}
+
 TEST(SemanticOctoMap, BadInputIsRefused) {
   SemanticMapParameters bad;
   bad.resolution = 0.0;
   EXPECT_THROW(SemanticOctoMap(bad, kClasses), std::invalid_argument);
   bad = {};
   bad.hit_probability = 0.4;
+  EXPECT_THROW(SemanticOctoMap(bad, kClasses), std::invalid_argument);
+  bad = {};
+  bad.clearing_angle = 0.0;
+  EXPECT_THROW(SemanticOctoMap(bad, kClasses), std::invalid_argument);
+  bad = {};
+  bad.clearing_margin = 0.01;  // below the resolution
   EXPECT_THROW(SemanticOctoMap(bad, kClasses), std::invalid_argument);
   EXPECT_THROW(SemanticOctoMap({}, {}), std::invalid_argument);
   SemanticOctoMap map({}, kClasses);
@@ -137,9 +206,11 @@ TEST(SemanticOctoMap, BadInputIsRefused) {
   cloud.push_back(odd);
   odd.z = 0.0f, odd.label = 99;  // no such class
   cloud.push_back(odd);
+  odd.x = 1e30f, odd.label = 0;  // outside the octree
+  cloud.push_back(odd);
   const InsertReport report = map.insert(cloud, kSensor);
-  EXPECT_EQ(report.dropped, 2u);
-  EXPECT_EQ(report.points, cloud.size() - 2);
+  EXPECT_EQ(report.dropped, 3u);
+  EXPECT_EQ(report.points, cloud.size() - 3);
 }
 
 }  // namespace

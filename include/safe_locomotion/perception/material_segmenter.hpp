@@ -40,6 +40,8 @@ class MaterialSegmenter {
   SegmenterConfig config_;
   cv::dnn::Net net_;
   cv::Mat scores_;  ///< last network output, 1 x C x H x W
+  cv::Mat blob_;  ///< network input, 1 x 3 x H x W
+  cv::Mat top_, mask_, sum_, shifted_;  ///< post-processing scratch of the input size
 };
 
 }  // namespace safe_locomotion::perception
