@@ -37,6 +37,12 @@ install(TARGETS ${PROJECT_NAME}_mapping_ros semantic_mapping
 )
 
 if(CATKIN_ENABLE_TESTING)
+  # The real segmentation and mapping nodes on rendered frames: terrain frame and stamp, no robot in
+  # it, a vanished foothold cleared.
+  add_rostest_gtest(test_semantic_mapping_node test/ros/semantic_mapping.test test/ros/test_semantic_mapping_node.cpp)
+  target_link_libraries(test_semantic_mapping_node ${PROJECT_NAME}_sim ${catkin_LIBRARIES})
+  add_dependencies(test_semantic_mapping_node ${${PROJECT_NAME}_EXPORTED_TARGETS} material_segmentation
+                   semantic_mapping)
   # Hostile requests to footstep_planner and hostile inputs to material_segmentation and
   # semantic_mapping (Python; scripts/soak --fuzz runs it longer).
   add_rostest(test/ros/hostile_perception_planning.test

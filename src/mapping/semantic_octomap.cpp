@@ -99,11 +99,13 @@ void SemanticOctoMap::clearSeenThrough(const Eigen::Vector3f& o, InsertReport& r
     const octomap::point3d c = tree_.keyToCoord(it->first);
     const Eigen::Vector3f d = Eigen::Vector3f(c.x(), c.y(), c.z()) - o;
     const float range = d.norm();
-    // Along a ray of inclination a, a level surface's voxel spans resolution / sin(a), and the
-    // surface within one direction bin range * clearing_angle / sin(a): a grazing ray passes
-    // through the voxels of the floor it ends on, and a bin's nearest return may lie at the far end
-    // of its strip of floor; neither may clear the floor.
-    const float span = (resolution + range * bin) / std::max(0.05f, std::abs(d.z()) / std::max(range, resolution));
+    // Along a ray of inclination a, the centre of a level surface's voxel lies up to
+    // resolution / 2 / sin(a) before the surface, and the surface within one direction bin spans
+    // range * clearing_angle / sin(a): a grazing ray passes through the voxels of the floor it
+    // ends on, and a bin's nearest return may lie at the far end of its strip of floor; neither
+    // may clear the floor.
+    const float span =
+        (0.5f * resolution + range * bin) / std::max(0.05f, std::abs(d.z()) / std::max(range, resolution));
     const float nearest = ranges_.nearest(d);  // +inf: no return in that direction, nothing seen
     if (range < resolution || range > max_range || !std::isfinite(nearest) || !(range < nearest - margin - span) ||
         scan_index_.count(it->first)) {  // a hit wins over a miss in the same scan

@@ -103,6 +103,7 @@ bool FootstepPlannerRos::loadParams() {
                                  ros::package::getPath("safe_locomotion") + "/config/chidori_footsteps.yaml");
   param<std::string>("safety_cost_table_topic", table_topic_, "/safety_cost_db/table");
   param<std::string>("cloud_topic", cloud_topic_, "labelled_cloud");
+  param("cloud_replaces_map", cloud_replaces_map_, false);
   param("map_resolution", map_resolution_, 0.02);
   param("map_margin", map_margin_, 0.0);
   param("map_origin", map_origin_, std::vector<double>{-1.0, -4.0});
@@ -129,6 +130,7 @@ bool FootstepPlannerRos::loadParams() {
     return fail("~map_frame, ~left_sole_frame and ~right_sole_frame must not be empty");
   }
   if (table_topic_.empty()) return fail("~safety_cost_table_topic must not be empty");
+  if (cloud_replaces_map_ && !world_.empty()) return fail("~cloud_replaces_map needs ~world \"\" (the cloud is the whole map)");
   if (!finite(map_resolution_) || map_resolution_ <= 0.0 || map_resolution_ > 0.02) {
     return fail("~map_resolution must be in (0, 0.02] m");
   }
@@ -455,6 +457,7 @@ void FootstepPlannerRos::onCloud(const sensor_msgs::PointCloud2::ConstPtr& cloud
     return;
   }
   std::lock_guard<std::mutex> lock(mutex_);
+  if (cloud_replaces_map_) map_.clear();  // each cloud is a whole terrain (semantic_mapping's terrain_cloud)
   const terrain::FusionReport report = fusion_->integrate(points, class_names_);
   ROS_DEBUG_NAMED(kName, "cloud fused: %zu points used, %zu dropped, %zu cells", report.points_used,
                   report.points_dropped, report.cells_updated);

@@ -79,23 +79,25 @@ TEST(SemanticOctoMap, SeenFloorAndFootholdBecomeTerrain) {
 // The sponge is taken away (it collapsed or was moved): the rays to the floor behind and under it
 // clear its voxels within a few frames, and the terrain shows the floor there.
 TEST(SemanticOctoMap, VanishedFootholdIsClearedByRayCasting) {
-  SemanticOctoMap map({}, kClasses);
-  pcl::PointCloud<pcl::PointXYZL> before;
-  addSquare(before, 0.8, 1.0, -0.1, 0.1, 0.11, kSponge);
-  addSquare(before, 1.05, 1.4, -0.4, 0.4, 0.0, kFloor);
-  map.insert(before, kSensor);
-  terrain::TerrainMap terrain = region();
-  map.extractTerrain(terrain, -0.2, 0.5);
-  ASSERT_EQ(labelAt(terrain, 0.9, 0.0), "sponge");
-  pcl::PointCloud<pcl::PointXYZL> after;
-  addSquare(after, 0.3, 1.4, -0.4, 0.4, 0.0, kFloor);
-  std::size_t cleared = 0;
-  for (int frame = 0; frame < 4; ++frame) cleared += map.insert(after, kSensor).cleared_voxels;
-  EXPECT_GT(cleared, 100u) << "the sponge's ~110 voxels get misses";
-  map.extractTerrain(terrain, -0.2, 0.5);
-  EXPECT_NEAR(heightAt(terrain, 0.9, 0.0), 0.0, 0.005);
-  EXPECT_EQ(labelAt(terrain, 0.9, 0.0), "floor");
-  EXPECT_EQ(map.labelsAt({0.9, 0.0, 0.11}), nullptr);
+  for (const double top : {0.11, 0.06}) {  // 0.06 m: the Fig. 9 sponge, its voxels 5 cm above the floor
+    SemanticOctoMap map({}, kClasses);
+    pcl::PointCloud<pcl::PointXYZL> before;
+    addSquare(before, 0.8, 1.0, -0.1, 0.1, top, kSponge);
+    addSquare(before, 1.05, 1.4, -0.4, 0.4, 0.0, kFloor);
+    map.insert(before, kSensor);
+    terrain::TerrainMap terrain = region();
+    map.extractTerrain(terrain, -0.2, 0.5);
+    ASSERT_EQ(labelAt(terrain, 0.9, 0.0), "sponge") << top;
+    pcl::PointCloud<pcl::PointXYZL> after;
+    addSquare(after, 0.3, 1.4, -0.4, 0.4, 0.0, kFloor);
+    std::size_t cleared = 0;
+    for (int frame = 0; frame < 4; ++frame) cleared += map.insert(after, kSensor).cleared_voxels;
+    EXPECT_GT(cleared, 100u) << top << ": the sponge's ~110 voxels get misses";
+    map.extractTerrain(terrain, -0.2, 0.5);
+    EXPECT_NEAR(heightAt(terrain, 0.9, 0.0), 0.0, 0.005) << top;
+    EXPECT_EQ(labelAt(terrain, 0.9, 0.0), "floor") << top;
+    EXPECT_EQ(map.labelsAt({0.9, 0.0, top}), nullptr) << top;
+  }
 }
 
 // Later scans that see the floor at a grazing angle (and hit only some of its voxels) pass through

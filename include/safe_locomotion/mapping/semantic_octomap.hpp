@@ -26,10 +26,11 @@ struct SemanticMapParameters {
   /// cube face, ~[rad]), in [0.001, 0.1]: about 2-3 camera pixels, so every bin holds returns.
   double clearing_angle{0.01};
   /// A voxel is seen through when its centre is nearer than every return in its direction bin by
-  /// this [m] (>= resolution) plus what a level surface spans along the ray within one voxel and
-  /// one bin ((resolution + range * clearing_angle) / sine of the ray's inclination): the floor
-  /// voxels that a grazing ray passes on its way down stay, however sparse the returns.
-  double clearing_margin{0.03};
+  /// this [m] (>= resolution, for depth noise) plus what a level surface spans along the ray within
+  /// half a voxel and one bin ((resolution / 2 + range * clearing_angle) / sine of the ray's
+  /// inclination): the floor voxels that a grazing ray passes on its way down stay, however sparse
+  /// the returns, and a 6 cm foothold seen from 1 m away at 45 deg is cleared.
+  double clearing_margin{0.02};
   double hit_probability{0.7}; ///< OctoMap sensor model, in (0.5, 1)
   double miss_probability{0.4};///< OctoMap sensor model, in (0, 0.5)
 };

@@ -80,6 +80,7 @@ class FootstepPlannerRos {
   std::string footstep_model_path_;
   std::string table_topic_;
   std::string cloud_topic_;
+  bool cloud_replaces_map_{false};  ///< each cloud is the whole terrain: the map is cleared first
   double map_resolution_{0.02};   // [m]
   double map_margin_{0.0};        // [m]
   std::vector<double> map_origin_{-1.0, -4.0};  // [m], cloud-only maps
