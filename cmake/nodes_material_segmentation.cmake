@@ -43,6 +43,9 @@ if(CATKIN_ENABLE_TESTING)
   target_link_libraries(test_semantic_mapping_node ${PROJECT_NAME}_sim ${catkin_LIBRARIES})
   add_dependencies(test_semantic_mapping_node ${${PROJECT_NAME}_EXPORTED_TARGETS} material_segmentation
                    semantic_mapping)
+  # The full pipeline (launch/pipeline.launch, Fig. 9): the planner's first plan on the perceived terrain.
+  add_rostest(test/ros/pipeline_plan.test
+              DEPENDENCIES chidori_sim safety_cost_db material_segmentation semantic_mapping footstep_planner)
   # Hostile requests to footstep_planner and hostile inputs to material_segmentation and
   # semantic_mapping (Python; scripts/soak --fuzz runs it longer).
   add_rostest(test/ros/hostile_perception_planning.test
