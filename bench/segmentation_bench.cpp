@@ -19,6 +19,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <string>
+#include <thread>
 #include <unordered_map>
 #include <vector>
 
@@ -33,6 +34,16 @@ double now_ms() {
 double median(std::vector<double> v) {
   std::sort(v.begin(), v.end());
   return v.empty() ? 0.0 : v[v.size() / 2];
+}
+
+// The machine's 1-minute load average: the frame rates are only as good as the cores left free.
+double loadAverage() {
+  double load = -1.0;
+  if (std::FILE* f = std::fopen("/proc/loadavg", "r")) {
+    if (std::fscanf(f, "%lf", &load) != 1) load = -1.0;
+    std::fclose(f);
+  }
+  return load;
 }
 
 perception::SegmenterConfig shipped(int threads) {
@@ -162,6 +173,7 @@ int main() {
       std::fprintf(stderr, "segmentation_bench: no test/perception/data/test_subset (run from the package root)\n");
       return 2;
     }
+    const double load_before = loadAverage();
     constexpr int kFrames = 100;
     FrameTimes t1, t2;
     double miou = 0.0;
@@ -266,12 +278,16 @@ int main() {
     std::size_t points = 0;
     for (const auto& c : clouds) points += c.size();
     const double ours = median(ours_ms), base = median(base_ms);
+    const double ours_max = std::max(ours_first, *std::max_element(ours_ms.begin(), ours_ms.end()));
     std::printf("map insertion per cloud (%zu points, %zu hit voxels on average): ours %.1f ms (first look %.1f), "
-                "baseline %.1f ms (first look %.1f), ratio %.1f\n",
-                points / clouds.size(), hit_voxels / clouds.size(), ours, ours_first, base, base_first, base / ours);
+                "baseline %.1f ms (first look %.1f), ratio %.1f; ours at most %.1f ms\n",
+                points / clouds.size(), hit_voxels / clouds.size(), ours, ours_first, base, base_first, base / ours,
+                ours_max);
     std::printf("  baseline stages (median of later looks): rays %.1f ms, misses %.1f, hits %.1f, inner nodes %.1f, "
                 "votes per point %.1f\n",
                 base_stages.rays, base_stages.misses, base_stages.hits, base_stages.inner, base_stages.votes);
+    std::printf("load average (1 min) %.2f before, %.2f after, on %u cores\n", load_before, loadAverage(),
+                std::thread::hardware_concurrency());
     std::printf("fps_1thread=%.1f fps_2threads=%.1f miou=%.4f map_insert_ms=%.1f e2e_ms=%.1f map_insert_first_ms=%.1f "
                 "map_insert_baseline_ms=%.1f\n",
                 1000.0 / ms1, 1000.0 / ms2, miou, std::max(ours, ours_first), median(e2e), ours_first, base);
