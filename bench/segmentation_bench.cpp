@@ -17,6 +17,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
+#include <ctime>
 #include <filesystem>
 #include <string>
 #include <thread>
@@ -70,22 +71,46 @@ std::vector<Sample> testSubset() {
   return out;
 }
 
+// CPU time of the process (all its threads) [ms].
+double cpu_ms() {
+  timespec t{};
+  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
+  return 1e3 * static_cast<double>(t.tv_sec) + 1e-6 * static_cast<double>(t.tv_nsec);
+}
+
 struct FrameTimes {
-  double frame{0.0};    ///< median time of a whole segment() [ms]
-  double network{0.0};  ///< of which input blob and forward pass (median) [ms]
+  double frame{0.0};    ///< median wall time of a whole segment() [ms]
+  double network{0.0};  ///< of which input blob, forward pass and the last upsampling (median) [ms]
+  double cpu{0.0};      ///< median CPU time of a segment(), all threads [ms]
 };
 
 // Medians of `frames` segmentations cycling through the subset.
 FrameTimes frameMs(perception::MaterialSegmenter& s, const std::vector<Sample>& images, int frames) {
-  std::vector<double> ms, network;
+  std::vector<double> ms, network, cpu;
   perception::Segmentation out;
   for (int i = 0; i < frames; ++i) {
-    const double t0 = now_ms();
+    const double t0 = now_ms(), c0 = cpu_ms();
     s.segment(images[i % images.size()].bgr, true, out);
+    cpu.push_back(cpu_ms() - c0);
     ms.push_back(now_ms() - t0);
     network.push_back(out.inference_ms);
   }
-  return {median(ms), median(network)};
+  return {median(ms), median(network), median(cpu)};
+}
+
+// Wall time per frame [ms] of `a` and `b` on the same frames, in alternating blocks of 10, so that
+// the machine's load weighs on both alike.
+std::pair<double, double> interleavedMs(perception::MaterialSegmenter& a, perception::MaterialSegmenter& b,
+                                        const std::vector<Sample>& images, int frames) {
+  std::vector<double> ma, mb;
+  perception::Segmentation out;
+  for (int i = 0; i < frames; ++i) {
+    perception::MaterialSegmenter& s = (i / 10) % 2 ? b : a;
+    const double t0 = now_ms();
+    s.segment(images[i % images.size()].bgr, true, out);
+    ((i / 10) % 2 ? mb : ma).push_back(now_ms() - t0);
+  }
+  return {median(ma), median(mb)};
 }
 
 // The baseline insertion, stage by stage [ms].
@@ -184,6 +209,11 @@ int main() {
     perception::MaterialSegmenter two(shipped(2));
     t2 = frameMs(two, images, kFrames);
     const double ms1 = t1.frame, ms2 = t2.frame;
+    // Baseline of the last upsampling: OpenCV's Deconvolution layer (the whole network in OpenCV).
+    perception::SegmenterConfig opencv_config = shipped(2);
+    opencv_config.own_upsampling = false;
+    perception::MaterialSegmenter opencv_only(opencv_config);
+    const auto [own_up_ms, opencv_up_ms] = interleavedMs(two, opencv_only, images, 2 * kFrames);
     {  // mIoU on the shipped held-out subset
       const int classes = static_cast<int>(two.classNames().size());
       std::vector<double> inter(classes, 0.0), uni(classes, 0.0);
@@ -206,6 +236,11 @@ int main() {
     std::printf("  of a frame: input blob + forward %.1f ms (1 thread) / %.1f ms (2 threads), argmax + softmax + "
                 "copies %.1f / %.1f ms\n",
                 t1.network, t2.network, t1.frame - t1.network, t2.frame - t2.network);
+    std::printf("  CPU time per frame: 1 thread %.1f ms (%.1f fps where a core is free), 2 threads %.1f ms\n", t1.cpu,
+                1000.0 / t1.cpu, t2.cpu);
+    std::printf("  own last upsampling %s: %.1f ms per frame (2 threads) against %.1f ms with OpenCV's layer, ratio "
+                "%.2f (alternating blocks of 10 frames)\n",
+                two.ownUpsampling() ? "on" : "OFF", own_up_ms, opencv_up_ms, opencv_up_ms / own_up_ms);
     std::printf("mIoU on %zu held-out test images: %.4f\n", images.size(), miou);
 
     // Fig. 9 from the start stance: both cameras' frames, their labelled clouds in the map frame.
@@ -289,8 +324,9 @@ int main() {
     std::printf("load average (1 min) %.2f before, %.2f after, on %u cores\n", load_before, loadAverage(),
                 std::thread::hardware_concurrency());
     std::printf("fps_1thread=%.1f fps_2threads=%.1f miou=%.4f map_insert_ms=%.1f e2e_ms=%.1f map_insert_first_ms=%.1f "
-                "map_insert_baseline_ms=%.1f\n",
-                1000.0 / ms1, 1000.0 / ms2, miou, std::max(ours, ours_first), median(e2e), ours_first, base);
+                "map_insert_baseline_ms=%.1f fps_1thread_cpu=%.1f load=%.2f\n",
+                1000.0 / ms1, 1000.0 / ms2, miou, std::max(ours, ours_first), median(e2e), ours_first, base,
+                1000.0 / t1.cpu, load_before);
   } catch (const std::exception& e) {
     std::fprintf(stderr, "segmentation_bench: %s\n", e.what());
     return 1;

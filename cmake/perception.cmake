@@ -17,13 +17,14 @@ add_library(${PROJECT_NAME}_perception
   src/perception/labelled_cloud.cpp
   src/perception/material_segmenter.cpp
   src/perception/segmenter_config.cpp
+  src/perception/transposed_convolution.cpp
 )
 target_include_directories(${PROJECT_NAME}_perception PUBLIC ${CORE_INCLUDE_DIRS})
 target_compile_definitions(${PROJECT_NAME}_perception PUBLIC ${PCL_DEFINITIONS})
 target_link_libraries(${PROJECT_NAME}_perception PUBLIC ${PROJECT_NAME}_terrain ${OpenCV_LIBS} ${PCL_LIBRARIES} PRIVATE yaml-cpp)
 
 if(CATKIN_ENABLE_TESTING)
-  foreach(perception_test test_material_segmenter test_cost_image test_labelled_cloud)
+  foreach(perception_test test_material_segmenter test_cost_image test_labelled_cloud test_transposed_convolution)
     catkin_add_gtest(${perception_test} test/perception/${perception_test}.cpp WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
     target_link_libraries(${perception_test} ${PROJECT_NAME}_perception ${PROJECT_NAME}_sim)
   endforeach()

@@ -1,10 +1,14 @@
 // OpenCV DNN inference as DESIGN.md section 6 verified it: readNetFromONNX, OPENCV backend on the
-// CPU, blobFromImage with the training mean and scale, argmax over the channels.
+// CPU, blobFromImage with the training mean and scale, argmax over the channels. The last layer,
+// FCN-8s's 16/8/4 upsampling, runs in TransposedConvolution when it gives OpenCV's result on the
+// warm-up input (segmentation_bench: it was the slowest layer of the network).
 #include "safe_locomotion/perception/material_segmenter.hpp"
 
 #include "safe_locomotion/perception/perception_error.hpp"
 
 #include <opencv2/imgproc.hpp>
+
+#include <algorithm>
 
 #include <chrono>
 #include <cmath>
@@ -46,6 +50,32 @@ MaterialSegmenter::MaterialSegmenter(const SegmenterConfig& config) : config_(co
     throw PerceptionError("segmentation model '" + config_.model_path + "' has " + std::to_string(scores_.size[1]) +
                           " output classes, the config names " + std::to_string(config_.class_names.size()));
   }
+  if (config_.own_upsampling) takeOverLastUpsampling();
+}
+
+void MaterialSegmenter::takeOverLastUpsampling() {
+  // The network's output layer (after Identity layers) must be a Deconvolution without bias whose
+  // input, the layer before it, is the score map at 1/stride of the input size.
+  const std::vector<std::string> names = net_.getLayerNames();  // names[id - 1]
+  int id = static_cast<int>(names.size());
+  while (id > 1 && net_.getLayer(id)->type == "Identity") --id;
+  const cv::Ptr<cv::dnn::Layer> last = net_.getLayer(id);
+  if (id < 2 || last->type != "Deconvolution" || last->blobs.size() != 1) return;
+  try {
+    head_name_ = names[static_cast<std::size_t>(id - 2)];
+    const cv::Mat head = net_.forward(head_name_);  // the warm-up's input is still set
+    if (head.dims != 4 || head.size[2] < 1) return;
+    const int stride = config_.input_height / head.size[2];
+    if (head.size[2] * stride != config_.input_height || head.size[3] * stride != config_.input_width) return;
+    upsampling_ = std::make_unique<TransposedConvolution>(last->blobs[0], stride);
+    cv::Mat ours;
+    upsampling_->apply(head, ours);
+    // Ours must be OpenCV's layer, or the network keeps its own.
+    const double scale = std::max(1.0, cv::norm(scores_, cv::NORM_INF));
+    if (ours.size != scores_.size || cv::norm(ours, scores_, cv::NORM_INF) > 1e-4 * scale) upsampling_.reset();
+  } catch (const std::exception&) {  // not the expected layout: the network runs whole
+    upsampling_.reset();
+  }
 }
 
 int MaterialSegmenter::classIndex(const std::string& name) const {
@@ -64,7 +94,11 @@ void MaterialSegmenter::segment(const cv::Mat& image, bool bgr, Segmentation& ou
   const auto start = std::chrono::steady_clock::now();
   cv::dnn::blobFromImage(image, blob_, config_.scale, input, mean, bgr, false);  // reuses blob_'s memory
   net_.setInput(blob_);
-  scores_ = net_.forward();
+  if (upsampling_) {
+    upsampling_->apply(net_.forward(head_name_), scores_);
+  } else {
+    scores_ = net_.forward();
+  }
   const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
 
   // Argmax and the winner's softmax over the class planes, a plane at a time (vectorised by

@@ -34,6 +34,7 @@ TEST(MaterialSegmenter, ShippedModelLoadsWithItsClasses) {
   MaterialSegmenter segmenter(c);
   EXPECT_EQ(segmenter.classIndex("robot"), 5);
   EXPECT_EQ(segmenter.classIndex("glass"), -1);
+  EXPECT_TRUE(segmenter.ownUpsampling()) << "the last upsampling should run in TransposedConvolution";
   EXPECT_LT(std::filesystem::file_size(kModel), 20u * 1000u * 1000u) << "the model must stay under 20 MB";
 }
 

@@ -3,10 +3,12 @@
 #pragma once
 
 #include "safe_locomotion/perception/segmenter_config.hpp"
+#include "safe_locomotion/perception/transposed_convolution.hpp"
 
 #include <opencv2/core.hpp>
 #include <opencv2/dnn.hpp>
 
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -36,11 +38,20 @@ class MaterialSegmenter {
   /// Throws PerceptionError on an empty image or another type; `out` is then unchanged.
   void segment(const cv::Mat& image, bool bgr, Segmentation& out);
 
+  /// True when the network's last upsampling runs in TransposedConvolution (it matched OpenCV's
+  /// layer on the warm-up input), false when OpenCV runs the whole network.
+  bool ownUpsampling() const { return upsampling_ != nullptr; }
+
  private:
+  /// Takes the last layer over when it is a bias-free Deconvolution and ours gives its output.
+  void takeOverLastUpsampling();
+
   SegmenterConfig config_;
   cv::dnn::Net net_;
   cv::Mat scores_;  ///< last network output, 1 x C x H x W
   cv::Mat blob_;  ///< network input, 1 x 3 x H x W
+  std::string head_name_;  ///< the layer whose output the own upsampling takes
+  std::unique_ptr<TransposedConvolution> upsampling_;
   cv::Mat top_, mask_, sum_, shifted_;  ///< post-processing scratch of the input size
 };
 

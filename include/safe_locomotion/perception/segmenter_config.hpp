@@ -16,6 +16,9 @@ struct SegmenterConfig {
   int input_width{320};                 ///< [px], a multiple of 32
   int input_height{256};                ///< [px], a multiple of 32
   int threads{1};                       ///< OpenCV DNN threads, >= 1
+  /// Run the network's last upsampling (FCN-8s's 16/8/4 transposed convolution) in our own
+  /// TransposedConvolution where it gives OpenCV's output; false: OpenCV runs the whole network.
+  bool own_upsampling{true};
 };
 
 /// Empty string when usable (classes present and unique, input size positive multiples of 32,
