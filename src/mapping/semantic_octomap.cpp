@@ -7,9 +7,9 @@
 #include "safe_locomotion/mapping/semantic_octomap.hpp"
 
 #include <chrono>
+#include <cmath>
 #include <iterator>
 #include <limits>
-#include <cmath>
 #include <set>
 #include <stdexcept>
 
