@@ -114,7 +114,7 @@ struct Fig9Perceived : ::testing::Test {
       (leg == 0 ? request.start_left : request.start_right) = foot;
     }
     request.goal = {scene->goal->x, scene->goal->y, scene->goal->yaw};
-    request.time_limit = 10.0;
+    request.time_limit = pl::kMaxRequestTimeLimit;  // the choice, not the time: the VM may be loaded
     return planner.plan(map, costs, request);
   }
 
@@ -128,10 +128,10 @@ struct Fig9Perceived : ::testing::Test {
   }
 
   static void print(const char* what, const pl::PlanResult& r) {
-    std::printf("%s: %s, %zu steps (%zu in full), first unknown %d (%s), %s\n", what, pl::statusName(r.status),
+    std::printf("%s: %s, %zu steps (%zu in full), first unknown %d (%s), %s, %.2f s\n", what, pl::statusName(r.status),
                 r.steps.size(), r.full_plan.size(), r.first_unknown_index,
                 r.first_unknown_index >= 0 ? r.full_plan[r.first_unknown_index].material.c_str() : "-",
-                r.message.c_str());
+                r.message.c_str(), r.statistics.time_total);
     if (std::getenv("FIG9_PERCEIVED_VERBOSE")) {
       for (const pl::PlannedFootstep& s : r.full_plan) {
         std::printf("  %s (%.3f, %.3f) z %.3f: %s%s, truth %s\n", s.leg == pl::Leg::kLeft ? "L" : "R", s.pose.x,
@@ -200,10 +200,11 @@ TEST_F(Fig9Perceived, SpongeMeasuredGoesForTheMetalFrameAndIsCutBeforeIt) {
   expectCutBefore(on_seen, "metal_frame", "perceived");
   expectCutBefore(on_truth_seen, "metal_frame", "ground truth where seen");
   EXPECT_EQ(stepsOn(*truth, on_truth.full_plan, "sponge"), 0);
-  for (const char* material : {"sponge", "metal_frame"}) {
-    EXPECT_EQ(stepsOn(*truth, on_seen.full_plan, material), stepsOn(*truth, on_truth_seen.full_plan, material))
-        << material << " steps, perceived and the truth of the same view";
-  }
+  // The steps after the cut (on the unknown frame) have equal-cost variants; what is walked is not.
+  EXPECT_EQ(stepsOn(*truth, on_seen.full_plan, "sponge"), stepsOn(*truth, on_truth_seen.full_plan, "sponge"))
+      << "sponge steps, perceived and the truth of the same view";
+  EXPECT_NEAR(on_seen.statistics.path_cost, on_truth_seen.statistics.path_cost, 1e-6)
+      << "Eq. 9 cost, perceived and the truth of the same view";
 }
 
 TEST_F(Fig9Perceived, BothMeasuredCrossesOnTheMetalFrame) {

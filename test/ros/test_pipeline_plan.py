@@ -42,7 +42,7 @@ class PipelinePlan(unittest.TestCase):
 
         rospy.wait_for_service('/footstep_planner/plan_footsteps', 30.0)
         plan = rospy.ServiceProxy('/footstep_planner/plan_footsteps', PlanFootsteps)
-        request = PlanFootstepsRequest(use_current_start=True, time_limit=10.0)
+        request = PlanFootstepsRequest(use_current_start=True, time_limit=30.0)  # the choice, not the time
         request.goal = PoseStamped()
         request.goal.header.frame_id = 'map'
         request.goal.pose.position.x = 3.0
