@@ -11,6 +11,7 @@
 #include "safe_locomotion/sim/simulator.hpp"
 
 #include <octomap/OcTree.h>
+#include <opencv2/core/utility.hpp>
 #include <opencv2/imgcodecs.hpp>
 #include <pcl/common/transforms.h>
 
@@ -98,17 +99,17 @@ FrameTimes frameMs(perception::MaterialSegmenter& s, const std::vector<Sample>& 
   return {median(ms), median(network), median(cpu)};
 }
 
-// Wall time per frame [ms] of `a` and `b` on the same frames, in alternating blocks of 10, so that
-// the machine's load weighs on both alike.
-std::pair<double, double> interleavedMs(perception::MaterialSegmenter& a, perception::MaterialSegmenter& b,
-                                        const std::vector<Sample>& images, int frames) {
+// Median CPU time per frame [ms] of `a` and `b` (one thread each) on the same frames, in alternating
+// blocks of 10: CPU time does not count the waits for a core that the machine's load adds.
+std::pair<double, double> interleavedCpuMs(perception::MaterialSegmenter& a, perception::MaterialSegmenter& b,
+                                           const std::vector<Sample>& images, int frames) {
   std::vector<double> ma, mb;
   perception::Segmentation out;
   for (int i = 0; i < frames; ++i) {
     perception::MaterialSegmenter& s = (i / 10) % 2 ? b : a;
-    const double t0 = now_ms();
+    const double c0 = cpu_ms();
     s.segment(images[i % images.size()].bgr, true, out);
-    ((i / 10) % 2 ? mb : ma).push_back(now_ms() - t0);
+    ((i / 10) % 2 ? mb : ma).push_back(cpu_ms() - c0);
   }
   return {median(ma), median(mb)};
 }
@@ -209,11 +210,14 @@ int main() {
     perception::MaterialSegmenter two(shipped(2));
     t2 = frameMs(two, images, kFrames);
     const double ms1 = t1.frame, ms2 = t2.frame;
-    // Baseline of the last upsampling: OpenCV's Deconvolution layer (the whole network in OpenCV).
-    perception::SegmenterConfig opencv_config = shipped(2);
+    // Baseline of the last upsampling: OpenCV's Deconvolution layer (the whole network in OpenCV),
+    // both on one thread (the last segmenter made sets OpenCV's thread count).
+    perception::SegmenterConfig opencv_config = shipped(1);
     opencv_config.own_upsampling = false;
     perception::MaterialSegmenter opencv_only(opencv_config);
-    const auto [own_up_ms, opencv_up_ms] = interleavedMs(two, opencv_only, images, 2 * kFrames);
+    perception::MaterialSegmenter own_one(shipped(1));
+    const auto [own_up_ms, opencv_up_ms] = interleavedCpuMs(own_one, opencv_only, images, 2 * kFrames);
+    cv::setNumThreads(2);  // the rest runs on 2 threads, as `two` was made
     {  // mIoU on the shipped held-out subset
       const int classes = static_cast<int>(two.classNames().size());
       std::vector<double> inter(classes, 0.0), uni(classes, 0.0);
@@ -238,9 +242,9 @@ int main() {
                 t1.network, t2.network, t1.frame - t1.network, t2.frame - t2.network);
     std::printf("  CPU time per frame: 1 thread %.1f ms (%.1f fps where a core is free), 2 threads %.1f ms\n", t1.cpu,
                 1000.0 / t1.cpu, t2.cpu);
-    std::printf("  own last upsampling %s: %.1f ms per frame (2 threads) against %.1f ms with OpenCV's layer, ratio "
-                "%.2f (alternating blocks of 10 frames)\n",
-                two.ownUpsampling() ? "on" : "OFF", own_up_ms, opencv_up_ms, opencv_up_ms / own_up_ms);
+    std::printf("  own last upsampling %s: %.1f ms CPU per frame (1 thread) against %.1f ms with OpenCV's layer, "
+                "ratio %.2f (alternating blocks of 10 frames)\n",
+                own_one.ownUpsampling() ? "on" : "OFF", own_up_ms, opencv_up_ms, opencv_up_ms / own_up_ms);
     std::printf("mIoU on %zu held-out test images: %.4f\n", images.size(), miou);
 
     // Fig. 9 from the start stance: both cameras' frames, their labelled clouds in the map frame.
