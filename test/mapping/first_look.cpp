@@ -10,7 +10,11 @@
 
 namespace safe_locomotion::mapping_test {
 
-FirstLook lookFromStart(const scenario::Scenario& scene) {
+namespace {
+
+// Renders both cameras of the robot settled at `scene`'s start and inserts them into `map`.
+std::array<Eigen::Isometry3d, 2> look(const scenario::Scenario& scene, mapping::SemanticOctoMap& map,
+                                      std::vector<mapping::InsertReport>& inserts) {
   sim::SimConfig config;
   config.cameras_enabled = false;  // rendered on demand below
   sim::Simulator sim(sim::RobotModel::fromFile("urdf/chidori.urdf"), config, scene);
@@ -25,9 +29,6 @@ FirstLook lookFromStart(const scenario::Scenario& scene) {
   cloud_options.excluded_classes = {segmenter.classIndex("robot"), segmenter.classIndex("unknown")};
   cloud_options.margin_classes = {segmenter.classIndex("robot")};
   cloud_options.max_depth = 4.0;
-
-  FirstLook look;
-  look.map = std::make_unique<mapping::SemanticOctoMap>(mapping::SemanticMapParameters{}, segmenter.classNames());
   for (std::size_t camera = 0; camera < sim.cameraCount(); ++camera) {
     sim.renderCamera(camera);
     const sim::CameraFrame& f = sim.cameraFrame(camera);
@@ -41,13 +42,29 @@ FirstLook lookFromStart(const scenario::Scenario& scene) {
                                                  cloud_options);
     pcl::PointCloud<pcl::PointXYZL> in_map;
     pcl::transformPointCloud(*cloud, in_map, f.world_from_optical.matrix().cast<float>());
-    look.inserts.push_back(look.map->insert(in_map, f.world_from_optical.translation()));
-    std::printf("camera %zu: %zu points, %zu hit voxels, inserted in %.1f ms\n", camera, look.inserts.back().points,
-                look.inserts.back().hit_voxels, look.inserts.back().milliseconds);
+    inserts.push_back(map.insert(in_map, f.world_from_optical.translation()));
+    std::printf("camera %zu: %zu points, %zu hit voxels, inserted in %.1f ms\n", camera, inserts.back().points,
+                inserts.back().hit_voxels, inserts.back().milliseconds);
   }
-  look.soles = {sim.linkPose("l_sole"), sim.linkPose("r_sole")};
-  for (const Eigen::Isometry3d& sole : look.soles) look.map->addStanceSole(sole, 0.22, 0.13);
-  return look;
+  return {sim.linkPose("l_sole"), sim.linkPose("r_sole")};
+}
+
+}  // namespace
+
+FirstLook lookFromStart(const scenario::Scenario& scene) {
+  FirstLook first;
+  perception::SegmenterConfig seg;
+  perception::loadModelDescription("models/material_fcn8s.yaml", seg);
+  first.map = std::make_unique<mapping::SemanticOctoMap>(mapping::SemanticMapParameters{}, seg.class_names);
+  first.soles = look(scene, *first.map, first.inserts);
+  for (const Eigen::Isometry3d& sole : first.soles) first.map->addStanceSole(sole, 0.22, 0.13);
+  return first;
+}
+
+void lookTurned(const scenario::Scenario& scene, double yaw, FirstLook& first) {
+  scenario::Scenario turned = scene;
+  turned.robot_start.yaw += yaw;
+  look(turned, *first.map, first.inserts);
 }
 
 }  // namespace safe_locomotion::mapping_test

@@ -26,4 +26,7 @@ struct FirstLook {
 /// footprint (config/chidori_footsteps.yaml).
 FirstLook lookFromStart(const scenario::Scenario& scene);
 
+/// Adds to `look` what both cameras see with the robot turned in place by `yaw` [rad] at the start.
+void lookTurned(const scenario::Scenario& scene, double yaw, FirstLook& look);
+
 }  // namespace safe_locomotion::mapping_test

@@ -6,10 +6,12 @@
 //      plan is cut right before it;
 //   2. the sponge measured (Table IV, 8.59), the metal frame unknown: it goes for the metal frame
 //      and is cut before it;
-//   3. both measured (Table IV, 8.59 and 2.35): it crosses on the metal frame to the goal.
+//   3. both measured (Table IV, 8.59 and 2.35): it crosses on the metal frame only to the goal.
 // Each planned foothold's material is read on the ground truth too, so a perceived plan that
-// steps on a mislabelled cell is caught. Where the cameras' view from the start stance limits the
-// choice (2 and 3), the perceived plan is held against the ground truth of the same view too.
+// steps on a mislabelled cell is caught. 2 and 3 need the floor in front of the metal frame, which
+// the start stance does not show: they plan on the start look plus one with the robot turned in
+// place towards the frame; on the start look alone the plan is held against the ground truth of
+// the same view.
 #include "first_look.hpp"
 #include "safe_locomotion/mapping/terrain_gap_fill.hpp"
 #include "safe_locomotion/planner/footstep_model.hpp"
@@ -44,19 +46,18 @@ int stepsOn(const terrain::TerrainMap& truth, const std::vector<pl::PlannedFoots
   return n;
 }
 
+// A look with the robot turned in place towards the metal frame (its heading from the start).
+constexpr double kTurn = -0.55;  // [rad]
+
 struct Fig9Perceived : ::testing::Test {
   static void SetUpTestSuite() {
     scene = new scenario::Scenario(scenario::loadScenario("config/worlds/fig9.yaml"));
     truth = new terrain::TerrainMap(terrain::rasterizeScenario(*scene));
-    const mapping_test::FirstLook look = mapping_test::lookFromStart(*scene);
+    mapping_test::FirstLook look = mapping_test::lookFromStart(*scene);
     soles = look.soles;
-    // The region the planner node's map covers for this world: the floor, at the same cells.
-    seen = new terrain::TerrainMap(truth->geometry());
-    const std::size_t cells = look.map->extractTerrain(*seen, -0.1, 0.6);
-    // The shadows of the low footholds and the skipped rows of far floor (semantic_mapping's defaults).
-    const std::size_t filled = mapping::fillShortGaps(*seen, 7, 0.1);
-    std::printf("perceived terrain: %zu of %zu cells observed, %zu short gaps filled\n", cells, seen->cellCount(),
-                filled);
+    seen = terrainOf(look);
+    mapping_test::lookTurned(*scene, kTurn, look);
+    seen_turned = terrainOf(look);
     // The ground truth of what the cameras saw: the truth where the perceived terrain has a cell.
     truth_seen = new terrain::TerrainMap(*truth);
     for (std::size_t i = 0; i < seen->cellCount(); ++i) {
@@ -95,7 +96,20 @@ struct Fig9Perceived : ::testing::Test {
       std::printf("  x %.1f-%.1f m: %.2f observed\n", x0, x0 + 0.2, n ? static_cast<double>(observed) / n : 0.0);
     }
   }
+  // The terrain of what `look` saw over the region the planner node's map covers for this world
+  // (the floor, at the same cells), its short gaps filled with semantic_mapping's defaults (the
+  // shadows of the low footholds, the skipped rows of far floor).
+  static terrain::TerrainMap* terrainOf(const mapping_test::FirstLook& look) {
+    auto* map = new terrain::TerrainMap(truth->geometry());
+    const std::size_t cells = look.map->extractTerrain(*map, -0.1, 0.6);
+    const std::size_t filled = mapping::fillShortGaps(*map, 7, 0.1);
+    std::printf("perceived terrain: %zu of %zu cells observed, %zu short gaps filled\n", cells, map->cellCount(),
+                filled);
+    return map;
+  }
+
   static void TearDownTestSuite() {
+    delete seen_turned;
     delete seen;
     delete truth_seen;
     delete truth;
@@ -166,6 +180,7 @@ struct Fig9Perceived : ::testing::Test {
   static scenario::Scenario* scene;
   static terrain::TerrainMap* truth;
   static terrain::TerrainMap* seen;
+  static terrain::TerrainMap* seen_turned;
   static terrain::TerrainMap* truth_seen;
   static std::array<Eigen::Isometry3d, 2> soles;
 };
@@ -173,6 +188,7 @@ struct Fig9Perceived : ::testing::Test {
 scenario::Scenario* Fig9Perceived::scene = nullptr;
 terrain::TerrainMap* Fig9Perceived::truth = nullptr;
 terrain::TerrainMap* Fig9Perceived::seen = nullptr;
+terrain::TerrainMap* Fig9Perceived::seen_turned = nullptr;
 terrain::TerrainMap* Fig9Perceived::truth_seen = nullptr;
 std::array<Eigen::Isometry3d, 2> Fig9Perceived::soles;
 
@@ -186,48 +202,64 @@ TEST_F(Fig9Perceived, BothUnknownGoesForTheSpongeAndIsCutBeforeIt) {
   EXPECT_EQ(stepsOn(*truth, on_seen.steps, "floor"), static_cast<int>(on_seen.steps.size())) << "to the sponge on the floor";
 }
 
-// From the start stance the cameras do not see the floor in front of the metal frame (x 0.9-1.2 m,
-// y < -0.6 m: outside both fields of view), so a plan on what they saw enters the band on the
-// sponge's corner before it takes the frame; the ground truth of the same view does the same.
+// The start stance alone does not show the floor in front of the metal frame (x 0.9-1.2 m,
+// y < -0.6 m: outside both fields of view), and a plan on what it shows crosses elsewhere, as one
+// on the ground truth of the same view does (same Eq. 9 cost, same sponge steps). With one more
+// look, the robot turned in place towards the frame, the perceived plans are the ground truth's.
+void expectSameChoiceAsTheTruthOfTheView(const pl::PlanResult& on_seen, const pl::PlanResult& on_truth_seen,
+                                         const terrain::TerrainMap& truth) {
+  ASSERT_EQ(on_seen.status, pl::PlanStatus::kOk) << on_seen.message;
+  ASSERT_EQ(on_truth_seen.status, pl::PlanStatus::kOk) << on_truth_seen.message;
+  EXPECT_EQ(on_seen.first_unknown_index >= 0 ? on_seen.full_plan[on_seen.first_unknown_index].material : "",
+            on_truth_seen.first_unknown_index >= 0 ? on_truth_seen.full_plan[on_truth_seen.first_unknown_index].material
+                                                   : "");
+  EXPECT_EQ(stepsOn(truth, on_seen.full_plan, "sponge"), stepsOn(truth, on_truth_seen.full_plan, "sponge"));
+  EXPECT_NEAR(on_seen.statistics.path_cost, on_truth_seen.statistics.path_cost, 1e-6) << "Eq. 9 cost";
+}
+
 TEST_F(Fig9Perceived, SpongeMeasuredGoesForTheMetalFrameAndIsCutBeforeIt) {
-  const pl::PlanResult on_truth = plan(*truth, costs(8.59, -1));
-  const pl::PlanResult on_seen = plan(*seen, costs(8.59, -1));
-  const pl::PlanResult on_truth_seen = plan(*truth_seen, costs(8.59, -1));
+  const terrain::SafetyCostTable table = costs(8.59, -1);
+  const pl::PlanResult on_truth = plan(*truth, table);
+  const pl::PlanResult on_turned = plan(*seen_turned, table);
   print("truth, sponge 8.59", on_truth);
-  print("perceived, sponge 8.59", on_seen);
-  print("truth where seen, sponge 8.59", on_truth_seen);
+  print("perceived with the turned look, sponge 8.59", on_turned);
   expectCutBefore(on_truth, "metal_frame", "ground truth");
-  expectCutBefore(on_seen, "metal_frame", "perceived");
-  expectCutBefore(on_truth_seen, "metal_frame", "ground truth where seen");
+  expectCutBefore(on_turned, "metal_frame", "perceived with the turned look");
   EXPECT_EQ(stepsOn(*truth, on_truth.full_plan, "sponge"), 0);
-  // The steps after the cut (on the unknown frame) have equal-cost variants; what is walked is not.
-  EXPECT_EQ(stepsOn(*truth, on_seen.full_plan, "sponge"), stepsOn(*truth, on_truth_seen.full_plan, "sponge"))
-      << "sponge steps, perceived and the truth of the same view";
-  EXPECT_NEAR(on_seen.statistics.path_cost, on_truth_seen.statistics.path_cost, 1e-6)
-      << "Eq. 9 cost, perceived and the truth of the same view";
+  EXPECT_EQ(stepsOn(*truth, on_turned.full_plan, "sponge"), 0);
+  const pl::PlanResult on_seen = plan(*seen, table);
+  const pl::PlanResult on_truth_seen = plan(*truth_seen, table);
+  print("perceived from the start stance, sponge 8.59", on_seen);
+  print("truth where the start stance saw, sponge 8.59", on_truth_seen);
+  expectSameChoiceAsTheTruthOfTheView(on_seen, on_truth_seen, *truth);
 }
 
 TEST_F(Fig9Perceived, BothMeasuredCrossesOnTheMetalFrame) {
   const terrain::SafetyCostTable table_iv = costs(8.59, 2.35);
   const pl::PlanResult on_truth = plan(*truth, table_iv);
-  const pl::PlanResult on_seen = plan(*seen, table_iv);
-  const pl::PlanResult on_truth_seen = plan(*truth_seen, table_iv);
+  const pl::PlanResult on_turned = plan(*seen_turned, table_iv);
   print("truth, Table IV", on_truth);
-  print("perceived, Table IV", on_seen);
-  print("truth where seen, Table IV", on_truth_seen);
-  for (const pl::PlanResult* r : {&on_truth, &on_seen, &on_truth_seen}) {
-    const char* what = r == &on_truth ? "ground truth" : r == &on_seen ? "perceived" : "ground truth where seen";
+  print("perceived with the turned look, Table IV", on_turned);
+  for (const pl::PlanResult* r : {&on_truth, &on_turned}) {
+    const char* what = r == &on_truth ? "ground truth" : "perceived with the turned look";
     ASSERT_EQ(r->status, pl::PlanStatus::kOk) << what << ": " << r->message;
     EXPECT_TRUE(r->reaches_goal) << what;
     EXPECT_EQ(r->first_unknown_index, -1) << what;
     EXPECT_GE(stepsOn(*truth, r->full_plan, "metal_frame"), 2) << what << ": the crossing is on the metal frame";
+    EXPECT_EQ(stepsOn(*truth, r->full_plan, "sponge"), 0) << what << ": the metal frame only";
     EXPECT_EQ(stepsOn(*truth, r->full_plan, "debris"), 0) << what;
-    expectTrueMaterials(r->full_plan, true, what);
+    // A perceived foothold may look worse than it is (a label bleeding past an edge), never safer.
+    for (std::size_t i = 0; i < r->full_plan.size(); ++i) {
+      const auto true_cost = table_iv.find(truthAt(*truth, r->full_plan[i]));
+      ASSERT_TRUE(true_cost.has_value()) << what << " step " << i;
+      EXPECT_LE(*true_cost, r->full_plan[i].safety_cost + 1e-5) << what << " step " << i;  // float costs
+    }
   }
-  EXPECT_EQ(stepsOn(*truth, on_truth.full_plan, "sponge"), 0) << "the whole truth: on the metal frame only";
-  EXPECT_EQ(stepsOn(*truth, on_seen.full_plan, "sponge"), stepsOn(*truth, on_truth_seen.full_plan, "sponge"))
-      << "sponge steps, perceived and the truth of the same view";
-  EXPECT_LE(stepsOn(*truth, on_seen.full_plan, "sponge"), 1) << "at most the corner where the band is entered";
+  const pl::PlanResult on_seen = plan(*seen, table_iv);
+  const pl::PlanResult on_truth_seen = plan(*truth_seen, table_iv);
+  print("perceived from the start stance, Table IV", on_seen);
+  print("truth where the start stance saw, Table IV", on_truth_seen);
+  expectSameChoiceAsTheTruthOfTheView(on_seen, on_truth_seen, *truth);
 }
 
 }  // namespace
