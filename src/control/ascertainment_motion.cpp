@@ -7,6 +7,8 @@
 namespace safe_locomotion::control {
 namespace {
 
+constexpr double kMaxSwingHeight = 0.25;  // [m], the walking gait's bound too
+
 bool positive(double value) { return std::isfinite(value) && value > 0.0; }
 
 Eigen::Isometry3d withHeight(Eigen::Isometry3d pose, double z) {
@@ -89,6 +91,8 @@ Outcome AscertainmentMotion::start(const AscertainmentRequest& request, const As
   if (request.swing_leg != Leg::kLeft && request.swing_leg != Leg::kRight)
     return {StatusCode::kInvalidArgument, "swing leg must be left or right"};
   if (!isValidPose(request.target)) return {StatusCode::kInvalidArgument, "the target is not a finite, orthonormal pose"};
+  if (!(request.swing_height >= 0.0 && request.swing_height <= kMaxSwingHeight))
+    return {StatusCode::kInvalidArgument, "the swing height must be in [0, 0.25] m"};
   if (request.method != BalanceMethod::kPositionAndForce && request.method != BalanceMethod::kPositionOnly &&
       request.method != BalanceMethod::kForceOnly)
     return {StatusCode::kInvalidArgument, "unknown balance method"};
@@ -135,7 +139,7 @@ void AscertainmentMotion::plan() {
   const Eigen::Isometry3d& target = request_.target;
   const Eigen::Vector3d cog_on_support(support.translation().x(), support.translation().y(), start_.cog.z());
   const double surface = target.translation().z();
-  const double z_up = std::max(from.translation().z(), surface) + motion_.lift_height;
+  const double z_up = std::max(from.translation().z(), surface) + std::max(motion_.lift_height, request_.swing_height);
   const Eigen::Isometry3d from_up = withHeight(from, z_up), target_up = withHeight(target, z_up);
   const Eigen::Isometry3d approach = withHeight(target, surface + motion_.approach_height);
   const double extra = request_.method == BalanceMethod::kForceOnly ? motion_.force_only_extra : 0.0;

@@ -199,6 +199,7 @@ bool FootholdAscertainmentRos::start(const AscertainFootholdGoal& goal, Ascertai
   request.swing_leg = goal.target.leg == Footstep::LEFT ? Leg::kLeft : Leg::kRight;
   request.target = odom_from_frame * target_in_frame;
   request.method = config_.method;
+  request.swing_height = goal.target.swing_height;
   const Outcome o = motion_->start(request, s);
   if (!o.isOk()) {
     result = refusal(o.code, o.message);

@@ -181,6 +181,38 @@ TEST(AscertainmentMotion, SevenStagesInOrderAndTheSpringComesBack) {
   EXPECT_FALSE(robot.stance.target().swing_leg);
 }
 
+// The swing sole clears what the planner found between the feet and the target: the footstep's
+// swing height when it is above the configured lift (on the way to the Fig. 9 metal frame debris
+// stands 10-15 cm tall; a 5 cm lift swept a debris piece and the robot fell).
+TEST(AscertainmentMotion, TheSwingClearsThePlannersSwingHeight) {
+  const AscertainmentConfig c = shippedConfig();
+  for (const double swing_height : {0.0, 0.15}) {
+    KinematicRobot robot(kStance);
+    robot.target_xy = {0.3, -0.1};
+    AscertainmentRequest req;
+    req.swing_leg = Leg::kRight;
+    req.target = pose(0.3, -0.1);
+    req.swing_height = swing_height;
+    double apex = 0.0;
+    const MotionRun r = run(c, robot, req, kDt, [&](KinematicRobot& k) {
+      apex = std::max(apex, k.stance.current().sole[1].translation().z());
+    });
+    ASSERT_TRUE(r.outcome.status.isOk()) << r.outcome.status.message;
+    EXPECT_NEAR(apex, std::max(c.motion.lift_height, swing_height), 1e-3) << swing_height;
+  }
+  AscertainmentMotion motion(c.motion, c.balancer, robot::StepEnvelope{}, c.estimator);
+  AscertainmentStart s;
+  s.soles = kStance;
+  s.cog = Eigen::Vector3d(0, 0, 0.7);
+  s.standing = true;
+  AscertainmentRequest bad;
+  bad.target = pose(0.3, -0.1);
+  for (const double h : {-0.01, 0.3, std::nan("")}) {
+    bad.swing_height = h;
+    EXPECT_EQ(motion.start(bad, s).code, StatusCode::kInvalidArgument) << h;
+  }
+}
+
 TEST(AscertainmentMotion, SameStiffnessAtAnyUpdateRate) {
   const AscertainmentConfig c = shippedConfig();
   double k[3];

@@ -96,6 +96,7 @@ AscertainmentRun AscertainmentRig::ascertain(Leg swing, const Eigen::Isometry3d&
   request.swing_leg = swing;
   request.target = target;
   request.method = method;
+  request.swing_height = swing_height_;
   sc::AscertainmentStart start;
   start.time = rig_.sim().time();
   start.soles = host.estimate().sole;

@@ -68,6 +68,8 @@ class AscertainmentRig {
   /// Whether the next move's commands go to the host's schedule ahead of time (default; the node does
   /// the same); false: each move is commanded when the generator's update sees it begin.
   void setScheduleAhead(bool ahead) { schedule_ahead_ = ahead; }
+  /// The swing clearance of the next ascertainments (AscertainmentRequest::swing_height) [m].
+  void setSwingHeight(double height) { swing_height_ = height; }
 
   /// Settles to standing (WalkingRig::standUp).
   bool standUp() { return rig_.standUp(); }
@@ -86,6 +88,7 @@ class AscertainmentRig {
  private:
   sc::AscertainmentConfig config_;
   WalkingRig rig_;
+  double swing_height_{0.0};
   bool schedule_ahead_{true};
   double abort_after_{-1.0};
   Outcome abort_why_;

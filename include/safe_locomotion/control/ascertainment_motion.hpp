@@ -69,6 +69,11 @@ struct AscertainmentRequest {
   Leg swing_leg{Leg::kRight};
   Eigen::Isometry3d target{Eigen::Isometry3d::Identity()};  ///< target sole pose; z = the foothold's surface [m]
   BalanceMethod method{BalanceMethod::kPositionAndForce};
+  /// Swing sole clearance above the higher of its start and the target, as the footstep planner
+  /// gives it for the terrain in between (Footstep.swing_height) [m], in [0, 0.25]; 0 = lift_height.
+  /// The larger of the two is used: on the way to the Fig. 9 metal frame, debris 10-15 cm tall lies
+  /// between the feet and the target.
+  double swing_height{0.0};
 };
 
 /// The robot when the request is made (fixed / odometry frame).
