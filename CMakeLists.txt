@@ -45,6 +45,8 @@ add_message_files(FILES
   AscertainmentTrial.msg
   BalancerCommand.msg
   BalancerState.msg
+  BodyContact.msg
+  BodyContactArray.msg
   Footstep.msg
   FootstepArray.msg
   MaterialCost.msg

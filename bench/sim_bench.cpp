@@ -1,6 +1,7 @@
 // Real-time factor of the CHIDORI simulation standing still, with and without both cameras (wall
 // clock and CPU), solver and contact variants against the first shipped setting, and the time of
-// one camera frame. Last line: key=value pairs.
+// one camera frame; the default is the shipped one (whole-body contact and the sensor models on).
+// Last line: key=value pairs.
 #include "safe_locomotion/scenario/scenario.hpp"
 #include "safe_locomotion/sim/simulator.hpp"
 
@@ -134,21 +135,24 @@ int main(int argc, char** argv) {
     bool reduction;
     bool universal_joints;
     bool ball_joints;
+    bool body_contacts;  ///< whole-body contact (false: the soles alone touch, as before it)
   };
   const Variant variants[] = {
-      {"before", "quickstep", 50, 1.3, 3, false, true, false},
+      {"before", "quickstep", 50, 1.3, 3, false, true, false, false},
       {"default", config.solver.c_str(), config.iterations, config.over_relaxation, config.robot.sole.grid_x,
-       config.contact_reduction, config.universal_joints, config.ball_joints},
-      {"20it_no_ball", "quickstep", 20, 1.3, 3, true, true, false},
-      {"50it_reduced", "quickstep", 50, 1.3, 3, true, true, true},
-      {"20it_no_reduction", "quickstep", 20, 1.3, 3, false, true, true},
-      {"20it_grid2x2", "quickstep", 20, 1.3, 2, false, true, true},
-      {"20it_w1.0", "quickstep", 20, 1.0, 3, true, true, true},
-      {"20it_w1.6", "quickstep", 20, 1.6, 3, true, true, true},
-      {"20it_hinges_only", "quickstep", 20, 1.3, 3, true, false, false},
-      {"15it", "quickstep", 15, 1.3, 3, true, true, true},
-      {"10it", "quickstep", 10, 1.3, 3, true, true, true},
-      {"worldstep", "world", 20, 1.3, 3, true, true, true}};
+       config.contact_reduction, config.universal_joints, config.ball_joints, config.body_contacts},
+      {"default_soles_only", config.solver.c_str(), config.iterations, config.over_relaxation, config.robot.sole.grid_x,
+       config.contact_reduction, config.universal_joints, config.ball_joints, false},
+      {"20it_no_ball", "quickstep", 20, 1.3, 3, true, true, false, true},
+      {"50it_reduced", "quickstep", 50, 1.3, 3, true, true, true, true},
+      {"20it_no_reduction", "quickstep", 20, 1.3, 3, false, true, true, true},
+      {"20it_grid2x2", "quickstep", 20, 1.3, 2, false, true, true, true},
+      {"20it_w1.0", "quickstep", 20, 1.0, 3, true, true, true, true},
+      {"20it_w1.6", "quickstep", 20, 1.6, 3, true, true, true, true},
+      {"20it_hinges_only", "quickstep", 20, 1.3, 3, true, false, false, true},
+      {"15it", "quickstep", 15, 1.3, 3, true, true, true, true},
+      {"10it", "quickstep", 10, 1.3, 3, true, true, true, true},
+      {"worldstep", "world", 20, 1.3, 3, true, true, true, true}};
   PhysicsRun before;
   PhysicsRun baseline;
   for (const Variant& v : variants) {
@@ -160,14 +164,15 @@ int main(int argc, char** argv) {
     c.contact_reduction = v.reduction;
     c.universal_joints = v.universal_joints;
     c.ball_joints = v.ball_joints;
+    c.body_contacts = v.body_contacts;
     const PhysicsRun run = standPhysics(model, c, scene, sim_seconds);
     if (&v == &variants[0]) before = run;
     if (&v == &variants[1]) baseline = run;
     std::printf("# physics %-18s solver=%-9s it=%-3d w=%.1f grid=%dx%d reduction=%d universal=%d ball=%d "
-                "cpu_us_per_step=%6.1f speedup_vs_before=%5.2f rtf_cpu=%6.2f rtf_wall=%6.2f weight_error=%.3f%% "
+                "body=%d cpu_us_per_step=%6.1f speedup_vs_before=%5.2f rtf_cpu=%6.2f rtf_wall=%6.2f weight_error=%.3f%% "
                 "fallen=%d\n",
                 v.name, v.solver, v.iterations, v.w, v.grid, v.grid, v.reduction, v.universal_joints,
-                v.ball_joints, run.us_per_step, before.us_per_step / run.us_per_step, run.rtf_cpu, run.rtf,
+                v.ball_joints, v.body_contacts, run.us_per_step, before.us_per_step / run.us_per_step, run.rtf_cpu, run.rtf,
                 100 * run.weight_error, run.fallen);
   }
 
@@ -236,9 +241,9 @@ int main(int argc, char** argv) {
               lead, rtf_cameras_2core, rtf_cameras_1core);
   std::printf("rtf_cameras=%.2f rtf_no_cameras=%.2f camera_frame_ms=%.3f physics_us_per_step=%.1f "
               "weight_error_pct=%.4f rtf_cameras_cpu=%.2f rtf_no_cameras_cpu=%.2f speedup_cameras=%.2f "
-              "speedup_no_cameras=%.2f rtf_cameras_2core_estimate=%.2f\n",
+              "speedup_no_cameras=%.2f rtf_cameras_2core_estimate=%.2f colliding_links=%zu force_noise_n=%.2f\n",
               cameras_async.rtf, baseline.rtf, camera_frame_ms, baseline.us_per_step, 100 * baseline.weight_error,
               cameras_async.rtf_cpu, baseline.rtf_cpu, cameras_async.rtf / cameras_before.rtf, baseline.rtf / before.rtf,
-              rtf_cameras_2core);
+              rtf_cameras_2core, cameras.collidingLinks(), config.force_noise);
   return 0;
 }

@@ -5,12 +5,15 @@ find_package(Threads REQUIRED)  # camera frames render on a worker thread
 
 add_library(${PROJECT_NAME}_sim
   src/sim/ball_joints.cpp
+  src/sim/body_contacts.cpp
   src/sim/contact_generation.cpp
   src/sim/contact_model.cpp
+  src/sim/depth_dropout.cpp
   src/sim/environment_builder.cpp
   src/sim/ray_cast_camera.cpp
   src/sim/robot_builder.cpp
   src/sim/robot_scene_view.cpp
+  src/sim/sensor_errors.cpp
   src/sim/sim_config.cpp
   src/sim/simulated_robot.cpp
   src/sim/simulator.cpp
@@ -22,10 +25,13 @@ target_link_libraries(${PROJECT_NAME}_sim PUBLIC ${PROJECT_NAME}_robot ${PROJECT
 
 if(CATKIN_ENABLE_TESTING)
   foreach(sim_test test_robot_model test_contact_model test_sim_config test_camera test_standing test_stiffness
-                   test_free_object test_determinism test_worlds)
+                   test_free_object test_determinism test_worlds test_sensor_models test_body_contacts)
     catkin_add_gtest(${sim_test} test/sim/${sim_test}.cpp WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
     target_link_libraries(${sim_test} ${PROJECT_NAME}_sim)
   endforeach()
+  # Whole-body contact in a walk (the walking rig of cmake/walking.cmake).
+  catkin_add_gtest(test_walking_body_contact test/sim/test_walking_body_contact.cpp WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+  target_link_libraries(test_walking_body_contact ${PROJECT_NAME}_test_support)
 endif()
 
 # Benchmark (plain executable; run from the package root of a Release build): real-time factors.

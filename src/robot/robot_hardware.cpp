@@ -7,7 +7,7 @@ namespace safe_locomotion::robot {
 
 void readCameraConfig(const YamlReader& r, const YAML::Node& node, const std::string& where, CameraConfig& c) {
   r.expectKeys(node, where, {"name", "frame", "width", "height", "horizontal_fov", "rate", "min_range", "max_range",
-                             "depth_noise", "rgb_noise"});
+                             "depth_noise", "depth_max_incidence", "depth_baseline", "depth_edge_jump", "rgb_noise"});
   r.read(node, "name", where, c.name);
   r.read(node, "frame", where, c.frame);
   r.read(node, "width", where, c.width);
@@ -17,6 +17,9 @@ void readCameraConfig(const YamlReader& r, const YAML::Node& node, const std::st
   r.read(node, "min_range", where, c.min_range);
   r.read(node, "max_range", where, c.max_range);
   r.read(node, "depth_noise", where, c.depth_noise);
+  r.read(node, "depth_max_incidence", where, c.depth_max_incidence);
+  r.read(node, "depth_baseline", where, c.depth_baseline);
+  r.read(node, "depth_edge_jump", where, c.depth_edge_jump);
   r.read(node, "rgb_noise", where, c.rgb_noise);
 }
 

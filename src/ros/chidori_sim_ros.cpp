@@ -6,6 +6,7 @@
 #include <geometry_msgs/TransformStamped.h>
 #include <geometry_msgs/WrenchStamped.h>
 #include <rosgraph_msgs/Clock.h>
+#include <safe_locomotion/BodyContactArray.h>
 #include <safe_locomotion/Status.h>
 #include <sensor_msgs/CameraInfo.h>
 #include <sensor_msgs/Image.h>
@@ -152,6 +153,7 @@ void ChidoriSimRos::advertise() {
   joint_state_pub_ = nh_.advertise<sensor_msgs::JointState>("joint_states", 10);
   imu_pub_ = nh_.advertise<sensor_msgs::Imu>("imu", 10);
   fallen_pub_ = private_nh_.advertise<std_msgs::Bool>("fallen", 1, true);
+  body_contact_pub_ = nh_.advertise<BodyContactArray>("body_contacts", 10);
   for (const sim::ForceSensorConfig& fs : sim_->config().robot.force_sensors) {
     wrench_pubs_.push_back(nh_.advertise<geometry_msgs::WrenchStamped>(fs.name, 10));
   }
@@ -207,13 +209,17 @@ void ChidoriSimRos::run() {
 }
 
 void ChidoriSimRos::stepOnce() {
-  // Render only the cameras someone listens to (camera_info alone keeps a camera on too).
+  // Render only the cameras someone listens to (camera_info alone keeps a camera on too), and build
+  // the 1 kHz sensor messages only for topics with subscribers: asked at the state rate, not per step.
   if (sim_->stepCount() % state_every_ == 0) {
     for (std::size_t c = 0; c < camera_pubs_.size(); ++c) {
       const CameraPublishers& p = camera_pubs_[c];
       sim_->setCameraActive(c, p.rgb.getNumSubscribers() + p.depth.getNumSubscribers() + p.label.getNumSubscribers() +
                                    p.rgb_info.getNumSubscribers() + p.depth_info.getNumSubscribers() > 0);
     }
+    wrench_listened_.resize(wrench_pubs_.size());
+    for (std::size_t i = 0; i < wrench_pubs_.size(); ++i) wrench_listened_[i] = wrench_pubs_[i].getNumSubscribers() > 0;
+    imu_listened_ = imu_pub_.getNumSubscribers() > 0;
   }
   sim_->step();
   const std::uint64_t n = sim_->stepCount();
@@ -228,6 +234,11 @@ void ChidoriSimRos::stepOnce() {
       rate_sim_ = sim_->time();
     }
     diagnostics_.update();
+  }
+  // Contacts at the state rate, and at once when a new one begins (a brief knock is not missed).
+  if (n % state_every_ == 0 || sim_->bodyContactOnsets() != published_onsets_) {
+    published_onsets_ = sim_->bodyContactOnsets();
+    publishBodyContacts();
   }
   publishCameras();
   if (host_) host_->afterTick();
@@ -273,9 +284,14 @@ void ChidoriSimRos::publishSensors() {
   const ros::Time stamp(sim_->time());
   const sim::RobotState& state = sim_->state();
   const auto& sensors = sim_->config().robot.force_sensors;
+  published_wrench_time_.resize(sensors.size(), -1.0);
   for (std::size_t i = 0; i < sensors.size() && i < state.wrenches.size(); ++i) {
+    // A sensor in a dropout sends nothing: its stamp does not advance.
+    if (i < state.wrench_time.size() && state.wrench_time[i] <= published_wrench_time_[i]) continue;
+    published_wrench_time_[i] = i < state.wrench_time.size() ? state.wrench_time[i] : sim_->time();
+    if (i >= wrench_listened_.size() || !wrench_listened_[i]) continue;
     geometry_msgs::WrenchStamped w;
-    w.header.stamp = stamp;
+    w.header.stamp = ros::Time(published_wrench_time_[i]);
     w.header.frame_id = sensors[i].frame;
     w.wrench.force.x = state.wrenches[i].force.x();
     w.wrench.force.y = state.wrenches[i].force.y();
@@ -285,6 +301,7 @@ void ChidoriSimRos::publishSensors() {
     w.wrench.torque.z = state.wrenches[i].torque.z();
     wrench_pubs_[i].publish(w);
   }
+  if (!imu_listened_) return;
   sensor_msgs::Imu imu;
   imu.header.stamp = stamp;
   imu.header.frame_id = sim_->config().robot.imu_frame;
@@ -303,6 +320,27 @@ void ChidoriSimRos::publishSensors() {
     imu.orientation_covariance[4 * i] = 1e-6;  // ground truth
   }
   imu_pub_.publish(imu);
+}
+
+void ChidoriSimRos::publishBodyContacts() {
+  // While any contact lasts, and once more (empty) when the last one ended.
+  const std::vector<sim::BodyContact>& contacts = sim_->bodyContacts();
+  if (contacts.empty() && !contacts_published_) return;
+  contacts_published_ = !contacts.empty();
+  if (body_contact_pub_.getNumSubscribers() == 0) return;
+  BodyContactArray msg;
+  msg.header.stamp = ros::Time(sim_->time());
+  msg.header.frame_id = map_frame_;
+  for (const sim::BodyContact& c : contacts) {
+    BodyContact m;
+    m.link = c.link;
+    m.object = c.object;
+    m.position.x = c.position.x(), m.position.y = c.position.y(), m.position.z = c.position.z();
+    m.force.x = c.force.x(), m.force.y = c.force.y(), m.force.z = c.force.z();
+    m.points = static_cast<std::uint32_t>(c.points);
+    msg.contacts.push_back(m);
+  }
+  body_contact_pub_.publish(msg);
 }
 
 void ChidoriSimRos::publishCameras() {
@@ -360,6 +398,8 @@ void ChidoriSimRos::diagnose(diagnostic_updater::DiagnosticStatusWrapper& status
   status.add("real_time_factor (measured)", measured_rtf_);
   status.add("real_time_factor (requested, 0 = max)", real_time_factor_);
   status.add("camera render time [s]", sim_->cameraSeconds());
+  status.add("body contacts (links touching now, soles aside)", sim_->bodyContacts().size());
+  status.add("body contacts (begun since the reset)", sim_->bodyContactOnsets());
 }
 
 void ChidoriSimRos::onJointReferences(const sensor_msgs::JointState::ConstPtr& message) {
@@ -404,6 +444,9 @@ bool ChidoriSimRos::onReset(ResetSimulation::Request& request, ResetSimulation::
   }
   world_path_ = path;
   published_frames_.assign(sim_->cameraCount(), 0);
+  published_wrench_time_.clear();
+  published_onsets_ = 0;
+  contacts_published_ = true;  // an empty message tells listeners the old world's contacts ended
   fallen_published_ = false;
   std_msgs::Bool fallen;
   fallen.data = false;

@@ -144,8 +144,11 @@ void generateContacts(OdeWorld& world, const SimConfig& config) {
     }
     sensor.hit.assign(points.size(), false);
     sensor.collapsible_env = -1;
+    std::vector<int>& touched_env = world.sole_touched_env[s];
+    touched_env.clear();
     for (OdeWorld::SoleHit& hit : world.sole_hits) {
       sensor.hit[static_cast<std::size_t>(hit.point)] = true;
+      if (std::find(touched_env.begin(), touched_env.end(), hit.env) == touched_env.end()) touched_env.push_back(hit.env);
       if (world.materials[world.env[hit.env].material].collapse_force > 0.0) sensor.collapsible_env = hit.env;
       if (reduce && !world.sensors[s].corner[hit.point]) continue;
       const int material = world.env[hit.env].material;

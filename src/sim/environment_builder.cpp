@@ -59,6 +59,7 @@ void buildEnvironment(OdeWorld& world, const scenario::Scenario& scenario, const
     dGeomSetPosition(floor.geom, scenario.floor.center.x(), scenario.floor.center.y(),
                      scenario.floor.height - 0.5 * thickness);
     world.env.push_back(floor);
+    world.env_names.push_back("floor");
   }
   for (const scenario::Object& object : scenario.objects) {
     OdeWorld::EnvGeom e;
@@ -92,6 +93,7 @@ void buildEnvironment(OdeWorld& world, const scenario::Scenario& scenario, const
       dGeomSetPosition(e.geom, p.x(), p.y(), p.z());
     }
     world.env.push_back(e);
+    world.env_names.push_back(object.name);
   }
   for (OdeWorld::EnvGeom& e : world.env) dGeomGetAABB(e.geom, e.aabb);
   world.free_env.clear();

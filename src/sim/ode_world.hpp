@@ -3,10 +3,12 @@
 #pragma once
 
 #include "safe_locomotion/scenario/scenario.hpp"
+#include "safe_locomotion/sim/body_contact.hpp"
 #include "safe_locomotion/sim/camera.hpp"
 #include "safe_locomotion/sim/contact_model.hpp"
 #include "safe_locomotion/sim/robot_model.hpp"
 #include "safe_locomotion/sim/sim_config.hpp"
+#include "sensor_errors.hpp"
 
 #include <ode/ode.h>
 
@@ -16,6 +18,8 @@
 #include <array>
 #include <map>
 #include <mutex>
+#include <string>
+#include <utility>
 #include <random>
 #include <vector>
 
@@ -150,11 +154,42 @@ struct OdeWorld {
   std::vector<SoleHit> sole_hits;
   std::vector<double> sole_mu;
 
+  // Whole-body contact: every robot link's collision primitives (robot_builder.cpp builds them,
+  // body_contacts.cpp collides them with the environment and the two legs with each other).
+  struct BodyGeom {
+    dGeomID geom{nullptr};
+    int link{-1};
+    int group{-1};     ///< body the contact forces act on
+    bool placed{false};  ///< a middle link (no body of its own): posed from linkPose() every step
+    Eigen::Isometry3d in_link{Eigen::Isometry3d::Identity()};
+    int leg{-1};       ///< force sensor (leg) whose chain it belongs to; -1: the upper body
+    int foot{-1};      ///< force sensor whose sole points share its body (the foot plate); -1: none
+    double aabb[6]{};
+  };
+  std::vector<BodyGeom> body_geoms;
+  std::vector<std::pair<int, int>> self_pairs;  ///< body_geoms of the left leg x the right leg
+  std::vector<std::string> env_names;           ///< per env geom: "floor" or the object's name
+  /// One contact joint of this step between a robot geom and an env geom (env >= 0) or another
+  /// robot geom (other >= 0), with its feedback slot (-1: pool exhausted, force not reported).
+  struct BodyContactJoint {
+    int geom{-1};
+    int env{-1};
+    int other{-1};
+    int feedback{-1};
+    bool own_first{true};  ///< the robot geom's body is the joint's first (its force is f1, else f2)
+    Eigen::Vector3d position{Eigen::Vector3d::Zero()};
+  };
+  std::vector<BodyContactJoint> body_joints;
+  std::vector<dJointFeedback> body_feedback;  ///< sized once (ODE keeps pointers into it)
+  std::vector<int> body_candidates;           ///< scratch: env geoms near the robot
+  std::vector<std::vector<int>> sole_touched_env;  ///< per sensor: env geoms its sole points touch this step
+
   SceneView view;
   int imu_link{-1};
   int waist_link{-1};
   Eigen::Vector3d imu_velocity{Eigen::Vector3d::Zero()};
   std::mt19937_64 rng;
+  SensorBiases biases;  ///< this run's sensor offsets (drawn from rng at build)
   unsigned long ode_rand{0};  ///< this world's state of ODE's global generator (quickstep reordering)
 
   ~OdeWorld() {
@@ -220,5 +255,18 @@ void commandBallJoints(OdeWorld& world, const SimConfig& config, const Eigen::Ve
 /// Adds this step's contact joints: every sole point against the environment, free objects
 /// against everything else. Counts the touching sole points per sensor.
 void generateContacts(OdeWorld& world, const SimConfig& config);
+
+/// Creates a geom per collision primitive of every robot link (the foot plate's starting
+/// foot_clearance above its sole, whose grid of points carries the sole itself) and the pairs of
+/// the two legs that may touch each other. Call after buildRobot.
+void buildBodyGeoms(OdeWorld& world, const RobotModel& model, const SimConfig& config);
+
+/// Adds this step's whole-body contact joints (after generateContacts, which finds what the soles
+/// touch): robot geoms against the environment near the robot, the two legs against each other.
+void generateBodyContacts(OdeWorld& world, const SimConfig& config);
+
+/// The whole-body contacts of the last step (after the ODE step: forces from the joint feedback),
+/// one per touching (link, object) pair, in the order the pairs first touched this step.
+void readBodyContacts(const OdeWorld& world, const RobotModel& model, std::vector<BodyContact>& contacts);
 
 }  // namespace safe_locomotion::sim::detail

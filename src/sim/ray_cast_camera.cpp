@@ -4,6 +4,8 @@
 // per-pixel direction has unit z.
 #include "safe_locomotion/sim/camera.hpp"
 
+#include "depth_dropout.hpp"
+
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -219,6 +221,15 @@ RayCastCamera::RayCastCamera(const CameraConfig& config) : config_(config) {
   if (!(config.depth_noise >= 0.0 && config.rgb_noise >= 0.0)) {
     throw ConfigError("camera '" + config.name + "': noise must be >= 0");
   }
+  if (!(config.depth_max_incidence >= 0.0 && config.depth_max_incidence <= 0.5 * M_PI)) {
+    throw ConfigError("camera '" + config.name + "': depth_max_incidence must be in [0, pi/2] [rad]");
+  }
+  if (!(std::abs(config.depth_baseline) <= 1.0)) {
+    throw ConfigError("camera '" + config.name + "': depth_baseline must be in [-1, 1] [m]");
+  }
+  if (!(config.depth_edge_jump >= 0.0 && config.depth_edge_jump <= 10.0)) {
+    throw ConfigError("camera '" + config.name + "': depth_edge_jump must be in [0, 10]");
+  }
   intrinsics_ = intrinsicsFrom(config);
   ray_x_.resize(config.width);
   ray_y_.resize(config.height);
@@ -344,6 +355,13 @@ void RayCastCamera::render(const SceneView& scene, const Eigen::Isometry3d& worl
     }
   }
 
+  detail::DepthHits hits;
+  hits.width = w, hits.height = h;
+  hits.t = &t_hit_, hits.normal = &hit_normal_, hits.primitive = &hit_primitive_;
+  hits.ray_x = &ray_x_, hits.ray_y = &ray_y_;
+  hits.world_from_optical = r;
+  detail::findMissingDepth(config_, hits, depth_missing_);
+
   // Shading: Lambert with the scene's light, texture in the surface's own frame, bounded noise.
   struct Look {
     Texture texture;
@@ -385,7 +403,7 @@ void RayCastCamera::render(const SceneView& scene, const Eigen::Isometry3d& worl
       frame.label[i] = look.label;
       const double t = t_hit_[i];
       const std::uint64_t hash = mix(noise_seed ^ (i * 0xD1B54A32D192ED03ULL));
-      if (t >= config_.min_range && t <= config_.max_range) {
+      if (t >= config_.min_range && t <= config_.max_range && !depth_missing_[i]) {
         const double sigma = config_.depth_noise * t * t;
         frame.depth[i] = static_cast<float>(t + sqrt3 * sigma * signedUnit(hash));  // uniform noise of std sigma
       } else {

@@ -1,7 +1,6 @@
 #include "safe_locomotion/sim/simulated_robot.hpp"
 
 #include <stdexcept>
-#include <string>
 
 namespace safe_locomotion::sim {
 
@@ -16,19 +15,9 @@ void SimulatedRobot::onStep(const RobotState& state, Eigen::VectorXd& q_ref) {
   measurement_.time = state.time;
   measurement_.q = state.q;
   measurement_.dq = state.dq;
-  // Sensors in a dropout keep their last wrench and stamp; the others are fresh.
-  std::vector<robot::Wrench> held = measurement_.wrenches;
-  const std::vector<double> held_time = measurement_.wrench_time;
+  // A sensor in a dropout (Simulator::setForceSensorDropout) keeps its last wrench and stamp there.
   measurement_.wrenches = state.wrenches;
-  measurement_.wrench_time.assign(state.wrenches.size(), state.time);
-  for (const Dropout& d : dropouts_) {
-    if (d.sensor >= state.wrenches.size()) throw std::out_of_range("SimulatedRobot: no force sensor " + std::to_string(d.sensor));
-    if (state.time < d.from || state.time >= d.until || held.size() != state.wrenches.size() ||
-        held_time.size() != state.wrenches.size())
-      continue;
-    measurement_.wrenches[d.sensor] = held[d.sensor];
-    measurement_.wrench_time[d.sensor] = held_time[d.sensor];
-  }
+  measurement_.wrench_time = state.wrench_time;
   measurement_.imu = state.imu;
   q_ref_ = &q_ref;
   if (tick_) tick_();
@@ -36,7 +25,7 @@ void SimulatedRobot::onStep(const RobotState& state, Eigen::VectorXd& q_ref) {
 }
 
 void SimulatedRobot::setForceSensorDropout(std::size_t sensor, double from, double until) {
-  dropouts_.push_back({sensor, from, until});
+  simulator_.setForceSensorDropout(sensor, from, until);
 }
 
 void SimulatedRobot::write(const Eigen::VectorXd& q_ref) {

@@ -4,6 +4,7 @@
 #include "safe_locomotion/sim/simulator.hpp"
 
 #include "ode_world.hpp"
+#include "sensor_errors.hpp"
 
 #include <algorithm>
 #include <chrono>
@@ -37,7 +38,22 @@ Simulator::Simulator(RobotModel model, SimConfig config, scenario::Scenario scen
   }
   frames_.resize(cameras_.size());
   camera_active_.assign(cameras_.size(), true);
+  for (std::size_t s = 0; s < config_.robot.force_sensors.size(); ++s) {
+    if (!config_.force_dropout_sensor.empty() && config_.robot.force_sensors[s].name == config_.force_dropout_sensor) {
+      dropouts_.push_back({s, config_.force_dropout_start, config_.force_dropout_start + config_.force_dropout_duration});
+    }
+  }
   build();
+}
+
+void Simulator::setForceSensorDropout(std::size_t sensor, double from, double until) {
+  if (sensor >= config_.robot.force_sensors.size()) {
+    throw std::out_of_range("setForceSensorDropout: no force sensor " + std::to_string(sensor));
+  }
+  if (!std::isfinite(from) || !std::isfinite(until) || from > until) {
+    throw std::invalid_argument("setForceSensorDropout: need finite from <= until [s]");
+  }
+  dropouts_.push_back({sensor, from, until});
 }
 
 Simulator::~Simulator() { dropPendingFrames(); }
@@ -76,8 +92,10 @@ void Simulator::build() {
 
   buildEnvironment(*w, scenario_, config_);
   const Eigen::VectorXd q0 = buildRobot(*w, model_, config_, scenario_);
+  buildBodyGeoms(*w, model_, config_);
 
   w->view = sceneViewOf(scenario_);
+  w->biases = detail::drawSensorBiases(config_, config_.robot.force_sensors.size(), w->rng);
   w->imu_velocity = Eigen::Vector3d::Zero();
 
   // Commit.
@@ -87,6 +105,8 @@ void Simulator::build() {
   time_ = 0.0;
   step_count_ = 0;
   state_ = RobotState();
+  body_contacts_.clear();
+  body_contact_onsets_ = 0;
   camera_seconds_ = 0.0;
   for (CameraFrame& frame : frames_) frame = CameraFrame();
   readSensors();
@@ -168,6 +188,7 @@ void Simulator::step() {
   commandBallJoints(w, config_, q_ref_);
 
   generateContacts(w, config_);
+  generateBodyContacts(w, config_);
 
   // ODE's generator is global: swap this world's state in and out so that simulators in one
   // process do not disturb each other's trajectories.
@@ -178,6 +199,16 @@ void Simulator::step() {
     dWorldQuickStep(w.world, h);
   }
   w.ode_rand = dRandGetSeed();
+  // Whole-body contacts while their joints' feedback is valid; a pair that did not touch in the
+  // previous step is a new contact.
+  previous_contacts_.swap(body_contacts_);
+  readBodyContacts(w, model_, body_contacts_);
+  for (const BodyContact& c : body_contacts_) {
+    const bool touched = std::any_of(previous_contacts_.begin(), previous_contacts_.end(), [&](const BodyContact& p) {
+      return p.link == c.link && p.object == c.object;
+    });
+    if (!touched) ++body_contact_onsets_;
+  }
   dJointGroupEmpty(w.contacts);
   time_ = static_cast<double>(++step_count_) * h;
   readSensors();
@@ -227,8 +258,11 @@ void Simulator::readSensors() {
 
   // F/T: the joint's force and torque on the body above (about that body's COM, world frame),
   // moved to the sensor origin, with the foot's own weight removed as an offset calibration does.
-  std::normal_distribution<double> force_noise(0.0, config_.force_noise);
+  // A sensor in a dropout holds its last reading and stamp (its true wrench still decides a collapse).
+  const std::vector<Wrench> held = state_.wrenches;
+  const std::vector<double> held_time = state_.wrench_time;
   state_.wrenches.resize(w.sensors.size());
+  state_.wrench_time.assign(w.sensors.size(), time_);
   for (std::size_t s = 0; s < w.sensors.size(); ++s) {
     const World::Sensor& sensor = w.sensors[s];
     const dJointFeedback& fb = w.feedback[s];
@@ -249,8 +283,12 @@ void Simulator::readSensors() {
       World::EnvGeom& e = w.env[static_cast<std::size_t>(sensor.collapsible_env)];
       if (out.force.z() > w.materials[static_cast<std::size_t>(e.material)].collapse_force) e.collapsed = true;
     }
-    if (config_.force_noise > 0.0) {
-      for (int i = 0; i < 3; ++i) out.force[i] += force_noise(w.rng);
+    detail::addWrenchErrors(config_, w.biases.wrenches[s], w.rng, out);
+    if (held.size() != w.sensors.size() || held_time.size() != w.sensors.size()) continue;
+    for (const Dropout& d : dropouts_) {
+      if (d.sensor != s || time_ < d.from || time_ >= d.until) continue;
+      out = held[s];
+      state_.wrench_time[s] = held_time[s];
     }
   }
 
@@ -263,15 +301,10 @@ void Simulator::readSensors() {
   const Eigen::Vector3d acceleration =
       step_count_ == 0 ? Eigen::Vector3d::Zero() : ((velocity - w.imu_velocity) / config_.time_step).eval();
   w.imu_velocity = velocity;
-  std::normal_distribution<double> gyro_noise(0.0, config_.gyro_noise);
-  std::normal_distribution<double> accel_noise(0.0, config_.accel_noise);
   state_.imu.orientation = Eigen::Quaterniond(imu.linear()).normalized();
   state_.imu.angular_velocity = imu.linear().transpose() * toEigen3(dBodyGetAngularVel(imu_body));
   state_.imu.linear_acceleration = imu.linear().transpose() * (acceleration - gravity);
-  for (int i = 0; i < 3; ++i) {
-    if (config_.gyro_noise > 0.0) state_.imu.angular_velocity[i] += gyro_noise(w.rng);
-    if (config_.accel_noise > 0.0) state_.imu.linear_acceleration[i] += accel_noise(w.rng);
-  }
+  detail::addImuErrors(config_, w.biases, w.rng, state_.imu);
 
   // Fall: waist too low or tilted too far (latched).
   const Eigen::Isometry3d waist = w.linkPose(w.waist_link);
@@ -310,6 +343,20 @@ double Simulator::robotStiffness() const {
 }
 
 std::vector<int> Simulator::soleContactCount() const { return world_->touching; }
+
+std::size_t Simulator::collidingLinks() const {
+  std::vector<int> links;
+  for (const detail::OdeWorld::BodyGeom& b : world_->body_geoms) links.push_back(b.link);
+  // The sole points count as the link the sole frame hangs from (the foot plate).
+  for (std::size_t s = 0; s < world_->sensors.size(); ++s) {
+    if (world_->sensors[s].points.empty()) continue;
+    const int sole = model_.linkIndex(config_.robot.force_sensors[s].sole_frame);
+    const int joint = model_.links()[static_cast<std::size_t>(sole)].parent_joint;
+    links.push_back(joint < 0 ? sole : model_.joints()[static_cast<std::size_t>(joint)].parent_link);
+  }
+  std::sort(links.begin(), links.end());
+  return static_cast<std::size_t>(std::unique(links.begin(), links.end()) - links.begin());
+}
 
 SceneView Simulator::sceneView() const {
   SceneView view = world_->view;

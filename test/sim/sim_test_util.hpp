@@ -57,7 +57,12 @@ inline SimConfig quietConfig() {
   SimConfig c;
   c.gyro_noise = 0.0;
   c.accel_noise = 0.0;
+  c.gyro_bias = 0.0;
+  c.accel_bias = 0.0;
   c.force_noise = 0.0;
+  c.torque_noise = 0.0;
+  c.force_bias = 0.0;
+  c.torque_bias = 0.0;
   c.cameras_enabled = false;
   return c;
 }

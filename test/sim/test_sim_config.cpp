@@ -34,6 +34,22 @@ TEST(SimConfig, ShippedFilesMatchTheDefaults) {
   EXPECT_EQ(loaded.camera_latency, d.camera_latency);
   EXPECT_EQ(loaded.fall_tilt, d.fall_tilt);
   EXPECT_EQ(loaded.gyro_noise, d.gyro_noise);
+  EXPECT_EQ(loaded.accel_noise, d.accel_noise);
+  EXPECT_EQ(loaded.gyro_bias, d.gyro_bias);
+  EXPECT_EQ(loaded.accel_bias, d.accel_bias);
+  EXPECT_EQ(loaded.force_noise, d.force_noise);
+  EXPECT_EQ(loaded.torque_noise, d.torque_noise);
+  EXPECT_EQ(loaded.force_bias, d.force_bias);
+  EXPECT_EQ(loaded.torque_bias, d.torque_bias);
+  EXPECT_EQ(loaded.force_dropout_sensor, d.force_dropout_sensor);
+  EXPECT_EQ(loaded.force_dropout_start, d.force_dropout_start);
+  EXPECT_EQ(loaded.force_dropout_duration, d.force_dropout_duration);
+  EXPECT_EQ(loaded.body_contacts, d.body_contacts);
+  EXPECT_EQ(loaded.self_collision, d.self_collision);
+  EXPECT_EQ(loaded.body_contact_stiffness, d.body_contact_stiffness);
+  EXPECT_EQ(loaded.body_contact_damping, d.body_contact_damping);
+  EXPECT_EQ(loaded.body_contact_friction, d.body_contact_friction);
+  EXPECT_EQ(loaded.foot_clearance, d.foot_clearance);
   EXPECT_EQ(loaded.seed, d.seed);
   EXPECT_EQ(loaded.robot.sole.grid_x, d.robot.sole.grid_x);
   EXPECT_EQ(loaded.robot.sole.rubber_stiffness, d.robot.sole.rubber_stiffness);
@@ -43,7 +59,12 @@ TEST(SimConfig, ShippedFilesMatchTheDefaults) {
   EXPECT_EQ(loaded.robot.force_sensors[1].frame, "r_ankle_ft");
   ASSERT_EQ(loaded.robot.cameras.size(), 2u);
   EXPECT_EQ(loaded.robot.cameras[0].width, 320);
-  EXPECT_EQ(loaded.robot.cameras[0].depth_noise, d.robot.cameras[0].depth_noise);
+  for (std::size_t i = 0; i < 2; ++i) {
+    EXPECT_EQ(loaded.robot.cameras[i].depth_noise, d.robot.cameras[i].depth_noise);
+    EXPECT_EQ(loaded.robot.cameras[i].depth_max_incidence, d.robot.cameras[i].depth_max_incidence);
+    EXPECT_EQ(loaded.robot.cameras[i].depth_baseline, d.robot.cameras[i].depth_baseline);
+    EXPECT_EQ(loaded.robot.cameras[i].depth_edge_jump, d.robot.cameras[i].depth_edge_jump);
+  }
   EXPECT_GE(loaded.iterations, 15);  // fewer fail the standing and stiffness accuracy tests
 }
 
@@ -73,6 +94,12 @@ TEST(SimConfig, BadFilesAreErrorsAndChangeNothing) {
       {"negative_surface_layer", "contact_surface_layer: -0.001\n", "contact_surface_layer"},
       {"negative_latency", "camera_latency: -0.05\n", "camera_latency"},
       {"reduction_not_bool", "contact_reduction: sometimes\n", "contact_reduction"},
+      {"negative_force_noise", "force_noise: -0.1\n", "force_noise"},
+      {"nan_gyro_bias", "gyro_bias: .nan\n", "gyro_bias"},
+      {"unknown_dropout_sensor", "force_dropout_sensor: lfsensr\n", "force_dropout_sensor"},
+      {"negative_dropout", "force_dropout_duration: -1\n", "force_dropout_duration"},
+      {"zero_body_stiffness", "body_contact_stiffness: 0\n", "body_contact_stiffness"},
+      {"huge_foot_clearance", "foot_clearance: 0.5\n", "foot_clearance"},
   };
   for (const auto& c : cases) {
     SimConfig config;

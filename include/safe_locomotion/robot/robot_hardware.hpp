@@ -54,6 +54,14 @@ struct CameraConfig {
   double min_range{0.2};           ///< nearer returns are invalid [m]
   double max_range{8.0};           ///< farther returns are invalid [m]
   double depth_noise{0.0015};      ///< depth noise standard deviation at 1 m, grows with z^2 [m]
+  /// Depth is missing where the ray meets the surface more obliquely than this (0: never) [rad].
+  double depth_max_incidence{1.3963};
+  /// Structured light: the projector sits this far along +x of the optical frame; depth is missing
+  /// where the projector cannot see the surface (the shadow beside a nearer edge) (0: never) [m].
+  double depth_baseline{0.075};
+  /// Depth is missing on both pixels of a jump larger than this fraction of the nearer depth (an
+  /// object's outline; 0: never) [-].
+  double depth_edge_jump{0.05};
   double rgb_noise{0.02};          ///< colour noise standard deviation [0, 1]
 };
 

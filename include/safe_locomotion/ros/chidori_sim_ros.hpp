@@ -47,6 +47,7 @@ class ChidoriSimRos {
   void publishState();
   void publishSensors();
   void publishCameras();
+  void publishBodyContacts();
   void publishStaticTransforms();
   void diagnose(diagnostic_updater::DiagnosticStatusWrapper& status);
 
@@ -73,7 +74,12 @@ class ChidoriSimRos {
   std::vector<std::uint64_t> published_frames_;
   bool fallen_published_{false};
 
-  ros::Publisher clock_pub_, joint_state_pub_, imu_pub_, fallen_pub_;
+  ros::Publisher clock_pub_, joint_state_pub_, imu_pub_, fallen_pub_, body_contact_pub_;
+  std::vector<double> published_wrench_time_;  ///< stamp of each F/T sensor's last message [s]
+  std::vector<bool> wrench_listened_;          ///< per F/T topic: it had subscribers at the last state tick
+  bool imu_listened_{false};
+  bool contacts_published_{false};             ///< the last body_contacts message had contacts
+  std::uint64_t published_onsets_{0};          ///< Simulator::bodyContactOnsets() at the last message
   std::vector<ros::Publisher> wrench_pubs_;
   struct CameraPublishers {
     ros::Publisher rgb, depth, label, rgb_info, depth_info;

@@ -104,6 +104,7 @@ class RayCastCamera {
   mutable std::vector<int> hit_material_;
   mutable std::vector<int> hit_primitive_;
   mutable std::vector<Eigen::Vector3f> hit_normal_;
+  mutable std::vector<std::uint8_t> depth_missing_;  ///< 1: a hit the camera returns no depth for
 };
 
 }  // namespace safe_locomotion::sim

@@ -39,12 +39,34 @@ struct SimConfig {
   double stiction_time{0.02};
   double stiction_slip{0.005};  ///< a point farther than this from its anchor has slipped: re-anchored there [m]
   bool universal_joints{true};         ///< simulate intersecting perpendicular joint pairs as one universal joint
+  /// Whole-body contact: every link's URDF collision primitives touch the world's objects (the
+  /// soles keep their point grid); false: only the soles touch anything.
+  bool body_contacts{true};
+  bool self_collision{true};           ///< the two legs' primitives touch each other (with body_contacts)
+  double body_contact_stiffness{1e5};  ///< a link's cover, in series with the material, per primitive pair [N/m]
+  double body_contact_damping{1e3};    ///< [N s/m]
+  double body_contact_friction{0.5};   ///< friction coefficient of a link's cover (the lower of it and the material's) [-]
+  /// The foot plate's collision box starts this far above the sole plane, out of the way of the
+  /// sole's own contact points under load [m].
+  double foot_clearance{0.01};
   double start_clearance{0.0005};      ///< soles start this far above the floor [m]
   double fall_waist_height{0.45};      ///< fallen when the waist is lower above the floor [m]
   double fall_tilt{0.7854};            ///< fallen when the waist tilts more [rad]
   double gyro_noise{0.001};            ///< [rad/s] standard deviation
   double accel_noise{0.01};            ///< [m/s^2] standard deviation
-  double force_noise{0.0};             ///< F/T force noise standard deviation [N]
+  double gyro_bias{0.002};             ///< std of each run's constant gyro offset per axis [rad/s]
+  double accel_bias{0.02};             ///< std of each run's constant accelerometer offset per axis [m/s^2]
+  /// F/T force noise, standard deviation per axis [N]: an ATI Axia80 (SI-500-20, Fz range 900 N)
+  /// counts unloaded noise beyond 0.05 % of full scale as abnormal, i.e. 0.45 N on Fz.
+  double force_noise{0.45};
+  double torque_noise{0.01};           ///< F/T torque noise per axis [N m] (0.05 % of the Axia80's 20 N m)
+  double force_bias{0.5};              ///< std of each sensor's constant force offset per axis, per run [N]
+  double torque_bias{0.02};            ///< std of each sensor's constant torque offset per axis, per run [N m]
+  /// Fault injection: this F/T sensor (a force_sensors name; "" = none) stops streaming during
+  /// [force_dropout_start, force_dropout_start + force_dropout_duration): its reading and stamp hold.
+  std::string force_dropout_sensor;
+  double force_dropout_start{0.0};     ///< [s]
+  double force_dropout_duration{0.0};  ///< [s]
   std::uint32_t seed{1};               ///< seed of every noise source
   bool cameras_enabled{true};
   /// Simulated camera latency [s]: a frame captured at t is rendered on a worker thread while the

@@ -7,7 +7,6 @@
 #include "safe_locomotion/sim/simulator.hpp"
 
 #include <functional>
-#include <vector>
 
 namespace safe_locomotion::sim {
 
@@ -24,8 +23,9 @@ class SimulatedRobot : public robot::RobotInterface {
   void write(const Eigen::VectorXd& q_ref) override;
 
   /// Fault injection: force sensor `sensor` (hardware.force_sensors order) stops streaming from
-  /// simulated time `from` until `until` [s]: read() holds its last wrench and its wrench_time. Throws
-  /// std::out_of_range for a sensor that does not exist (checked at the next read).
+  /// simulated time `from` until `until` [s]: read() holds its last wrench and its wrench_time, as
+  /// the simulator's state (and so the driver's topic) does. Throws std::out_of_range for a sensor
+  /// that does not exist (Simulator::setForceSensorDropout).
   void setForceSensorDropout(std::size_t sensor, double from, double until);
 
  private:
@@ -35,11 +35,6 @@ class SimulatedRobot : public robot::RobotInterface {
   std::function<void()> tick_;
   robot::RobotMeasurement measurement_;
   Eigen::VectorXd* q_ref_{nullptr};  ///< the hook's references, valid during tick_
-  struct Dropout {
-    std::size_t sensor{0};
-    double from{0.0}, until{0.0};
-  };
-  std::vector<Dropout> dropouts_;
 };
 
 }  // namespace safe_locomotion::sim

@@ -5,6 +5,7 @@
 
 #include "safe_locomotion/robot/robot_interface.hpp"
 #include "safe_locomotion/scenario/scenario.hpp"
+#include "safe_locomotion/sim/body_contact.hpp"
 #include "safe_locomotion/sim/camera.hpp"
 #include "safe_locomotion/sim/robot_model.hpp"
 #include "safe_locomotion/sim/sim_config.hpp"
@@ -30,6 +31,9 @@ struct RobotState {
   Eigen::VectorXd q;               ///< joint positions, RobotModel::dofNames() order [rad]
   Eigen::VectorXd dq;              ///< joint velocities [rad/s]
   std::vector<Wrench> wrenches;    ///< per RobotConfig::force_sensors, in the sensor frame, on the leg
+  /// When each wrench was sampled [s]: `time`, except for a sensor in a dropout, whose wrench and
+  /// stamp hold (a driver publishes a wrench only when its stamp advanced).
+  std::vector<double> wrench_time;
   ImuReading imu;
   bool fallen{false};
 };
@@ -78,6 +82,12 @@ class Simulator {
   /// unknown or fixed object.
   bool applyObjectForce(const std::string& object, const Eigen::Vector3d& force, const Eigen::Vector3d& point);
 
+  /// Fault injection: force sensor `sensor` (RobotConfig::force_sensors order) stops streaming
+  /// from simulated time `from` until `until` [s] (its wrench and wrench_time hold); kept across
+  /// resets, like config().force_dropout_*. Throws std::out_of_range for a sensor that does not
+  /// exist and std::invalid_argument unless from <= until, both finite; nothing changes then.
+  void setForceSensorDropout(std::size_t sensor, double from, double until);
+
   /// Sensor state after the last step.
   const RobotState& state() const { return state_; }
   /// True once the waist fell below fall_waist_height or tilted beyond fall_tilt (latched until reset).
@@ -95,6 +105,12 @@ class Simulator {
   double robotStiffness() const;
   /// Number of sole contact points touching anything, per force sensor.
   std::vector<int> soleContactCount() const;
+  /// Contacts other than the soles' in the last step (body_contacts), one per (link, object).
+  const std::vector<BodyContact>& bodyContacts() const { return body_contacts_; }
+  /// (link, object) pairs that began touching since the last reset.
+  std::uint64_t bodyContactOnsets() const { return body_contact_onsets_; }
+  /// Robot links that can touch the world: those with collision primitives, and the sole frames.
+  std::size_t collidingLinks() const;
 
   /// The camera scene with every object at its current pose.
   SceneView sceneView() const;
@@ -150,6 +166,13 @@ class Simulator {
   std::vector<bool> camera_active_;
   double camera_seconds_{0.0};
   std::deque<std::unique_ptr<PendingFrames>> pending_;  ///< in publication order; last member: drained first
+  struct Dropout {
+    std::size_t sensor{0};
+    double from{0.0}, until{0.0};  ///< [s]
+  };
+  std::vector<Dropout> dropouts_;  ///< F/T streams that stop (setForceSensorDropout, config)
+  std::vector<BodyContact> body_contacts_, previous_contacts_;
+  std::uint64_t body_contact_onsets_{0};
 };
 
 }  // namespace safe_locomotion::sim
