@@ -21,11 +21,15 @@ Eigen::Isometry3d lookingDown(const Eigen::Vector3d& position) {
   return t;
 }
 
+// Exact geometry: no noise and no missing depth.
 CameraConfig exactCamera() {
   CameraConfig c;
   c.name = "test";
   c.depth_noise = 0.0;
   c.rgb_noise = 0.0;
+  c.depth_max_incidence = 0.0;
+  c.depth_baseline = 0.0;
+  c.depth_edge_jump = 0.0;
   return c;
 }
 
@@ -168,6 +172,49 @@ TEST(Camera, OutOfRangeIsNaNAndMissIsNoLabel) {
   }
 }
 
+// The shipped depth model loses depth where a structured-light camera does: beside a nearer edge
+// on the projector's side (a band f b (1/z_near - 1/z_far) wide), on both pixels of an outline, and
+// at grazing incidence; everywhere else it is the exact depth.
+TEST(Camera, DepthIsMissingInTheShadowOnOutlinesAndAtGrazingIncidence) {
+  CameraConfig config = exactCamera();
+  const CameraConfig shipped;
+  config.depth_max_incidence = shipped.depth_max_incidence;
+  config.depth_baseline = shipped.depth_baseline;
+  config.depth_edge_jump = shipped.depth_edge_jump;
+  ASSERT_GT(config.depth_baseline, 0.0);
+  const RayCastCamera camera(config);
+  const CameraIntrinsics& k = camera.intrinsics();
+  // A 0.3 m tall block under a camera 1.2 m up: its top at 0.9 m, the floor at 1.2 m.
+  scenario::Scenario scene = test::flatScenario();
+  scene.objects.push_back(test::box("block", "floor", {0.2, 0.2, 0.3}, {0.0, 0.0, 0.15}));
+  CameraFrame frame;
+  const Eigen::Isometry3d pose = lookingDown({0.0, 0.0, 1.2});
+  camera.render(sceneViewOf(scene), pose, 1, frame);
+  const int v = 128;
+  const auto depth = [&](int u) { return frame.depth[static_cast<std::size_t>(v) * k.width + u]; };
+  const double left = k.cx - k.fx * 0.1 / 0.9;   // the top's left outline [px]
+  const double right = k.cx + k.fx * 0.1 / 0.9;
+  const double shadow = k.fx * config.depth_baseline * (1.0 / 0.9 - 1.0 / 1.2);  // 5.8 px
+  EXPECT_NEAR(depth(static_cast<int>(k.cx)), 0.9, 1e-3) << "the block's top";
+  for (int u = static_cast<int>(std::ceil(left - shadow + 0.5)); u < left; ++u)
+    EXPECT_TRUE(std::isnan(depth(u))) << "pixel " << u << " is in the projector's shadow";
+  EXPECT_NEAR(depth(static_cast<int>(left - shadow - 2)), 1.2, 1e-3) << "floor left of the shadow";
+  EXPECT_TRUE(std::isnan(depth(static_cast<int>(std::floor(right))))) << "the top's right outline";
+  EXPECT_TRUE(std::isnan(depth(static_cast<int>(std::floor(right)) + 1))) << "the floor's pixel at that outline";
+  EXPECT_NEAR(depth(static_cast<int>(right) + 3), 1.2, 1e-3) << "no shadow on the side away from the projector";
+
+  // Looking along the floor: 82 deg at the image centre (missing), 57 deg at the bottom row (seen).
+  Eigen::Isometry3d oblique = lookingDown({0.0, 0.0, 0.5});
+  oblique.linear() = oblique.linear() * Eigen::AngleAxisd(1.43, Eigen::Vector3d::UnitX()).toRotationMatrix();
+  camera.render(sceneViewOf(test::flatScenario()), oblique, 1, frame);
+  const auto at = [&](int u, int row) { return frame.depth[static_cast<std::size_t>(row) * k.width + u]; };
+  EXPECT_TRUE(std::isnan(at(160, 128))) << "grazing floor at the image centre";
+  EXPECT_TRUE(std::isfinite(at(160, k.height - 1))) << "the floor at 57 deg";
+  const RayCastCamera exact(exactCamera());
+  exact.render(sceneViewOf(test::flatScenario()), oblique, 1, frame);
+  EXPECT_NEAR(at(160, 128), 0.5 / std::cos(1.43 - std::atan(0.5 / k.fy)), 0.05) << "without the model: seen";
+}
+
 TEST(Camera, BadConfigurationIsRejected) {
   CameraConfig c = exactCamera();
   c.width = 0;
@@ -177,6 +224,15 @@ TEST(Camera, BadConfigurationIsRejected) {
   EXPECT_THROW(RayCastCamera{c}, ConfigError);
   c = exactCamera();
   c.max_range = c.min_range;
+  EXPECT_THROW(RayCastCamera{c}, ConfigError);
+  c = exactCamera();
+  c.depth_max_incidence = 2.0;
+  EXPECT_THROW(RayCastCamera{c}, ConfigError);
+  c = exactCamera();
+  c.depth_edge_jump = std::nan("");
+  EXPECT_THROW(RayCastCamera{c}, ConfigError);
+  c = exactCamera();
+  c.depth_baseline = std::nan("");
   EXPECT_THROW(RayCastCamera{c}, ConfigError);
 }
 
@@ -216,7 +272,10 @@ TEST(Camera, RobotCamerasSeeTheScenario) {
 // robot's pixels are a visible share of the image but never most of it.
 TEST(Camera, RobotPixelsAreLabelledRobot) {
   SimConfig config = test::quietConfig();
-  for (CameraConfig& c : config.robot.cameras) c.depth_noise = 0.0;
+  for (CameraConfig& c : config.robot.cameras) {
+    c.depth_noise = 0.0;
+    c.depth_max_incidence = c.depth_baseline = c.depth_edge_jump = 0.0;  // the toe's pixel is on an outline
+  }
   Simulator sim(RobotModel::fromFile(test::kUrdfPath), config, test::flatScenario());
   sim.setBaseFixed(true);
   ASSERT_TRUE(sim.setJointReference("l_hip_pitch_joint", -1.2));
