@@ -109,7 +109,7 @@ bool ChidoriSimRos::loadParams() {
   private_nh_.param("real_time_factor", real_time_factor_, 1.0);
   private_nh_.param("state_rate", state_rate_, 100.0);
   private_nh_.param("sensor_rate", sensor_rate_, 1000.0);
-  private_nh_.param("clock_rate", clock_rate_, 1000.0);
+  private_nh_.param("clock_rate", clock_rate_, 200.0);
   private_nh_.param("paused", paused_, false);
   private_nh_.param<std::string>("map_frame", map_frame_, "map");
   private_nh_.param<std::string>("odom_frame", odom_frame_, "odom");

@@ -64,7 +64,7 @@ class ChidoriSimRos {
   double real_time_factor_{1.0};  ///< 0: as fast as possible
   double state_rate_{100.0};      ///< joint_states and /tf [Hz, simulated]
   double sensor_rate_{1000.0};    ///< F/T and IMU [Hz, simulated]
-  double clock_rate_{1000.0};     ///< /clock [Hz, simulated]
+  double clock_rate_{200.0};      ///< /clock [Hz, simulated]: ROS time in 5 ms steps, enough for every node
   bool paused_{false};
   std::string map_frame_{"map"}, odom_frame_{"odom"};
 
