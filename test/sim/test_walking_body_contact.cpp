@@ -1,4 +1,4 @@
-// A walk whose swing shin would pass through a tall bar (a fixed box from 0.15 to 0.60 m high across
+// A walk whose swing shin would pass through a tall bar (a fixed box from 0.15 to 0.45 m high across
 // the left leg's path; the foot swings under it): with whole-body contact the shin hits the bar, the
 // contact is reported with a real force, and the shin does not pass through.
 #include "walking_rig.hpp"
@@ -11,7 +11,7 @@
 namespace safe_locomotion::walking_test {
 namespace {
 
-constexpr double kBarRear = 0.14;  // the bar's rear face [m]: 9 cm ahead of the standing left shin
+constexpr double kBarRear = 0.20;  // the bar's rear face [m]: 7 cm ahead of the standing left knee
 constexpr double kBarDepth = 0.04;
 
 scenario::Scenario barScenario() {
@@ -19,8 +19,8 @@ scenario::Scenario barScenario() {
   scenario::Object bar;
   bar.name = "shin_bar";
   bar.shape = scenario::Shape::kBox;
-  bar.size = Eigen::Vector3d(kBarDepth, 0.12, 0.45);
-  bar.pose.translation() = Eigen::Vector3d(kBarRear + 0.5 * kBarDepth, 0.1, 0.15 + 0.5 * 0.45);
+  bar.size = Eigen::Vector3d(kBarDepth, 0.12, 0.30);
+  bar.pose.translation() = Eigen::Vector3d(kBarRear + 0.5 * kBarDepth, 0.1, 0.15 + 0.5 * 0.30);
   bar.material = "floor";
   bar.fixed = true;
   scene.objects.push_back(bar);
@@ -30,7 +30,9 @@ scenario::Scenario barScenario() {
 TEST(WalkingBodyContact, SwingShinHitsATallBarAndTheContactIsReported) {
   WalkingRig rig(barScenario());
   ASSERT_TRUE(rig.standUp()) << "did not settle to standing";
-  ASSERT_TRUE(rig.sim().bodyContacts().empty()) << "the bar must be clear of the standing robot";
+  ASSERT_TRUE(rig.sim().bodyContacts().empty())
+      << "the bar must be clear of the standing robot: " << rig.sim().bodyContacts().front().link << " touches "
+      << rig.sim().bodyContacts().front().object;
   // The left foot steps 0.25 m forward, under the bar: its shin sweeps through where the bar is.
   const std::vector<sc::Footstep> steps{{sc::Leg::kLeft, sole(0.25, 0.1)}, {sc::Leg::kRight, sole(0.25, -0.1)}};
   double worst_force = 0.0;
