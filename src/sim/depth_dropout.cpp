@@ -10,53 +10,57 @@ void findMissingDepth(const CameraConfig& config, const DepthHits& hits, std::ve
   const int h = hits.height;
   const std::vector<double>& t = *hits.t;
   missing.assign(static_cast<std::size_t>(w) * h, 0);
-  const auto hit = [&](std::size_t i) { return t[i] < 1e300; };  // no hit: infinite
-  const bool grazing = config.depth_max_incidence > 0.0;
-  const bool shadow = config.depth_baseline != 0.0;
-  const bool edges = config.depth_edge_jump > 0.0;
-  if (!grazing && !shadow && !edges) return;
+  const double b = config.depth_baseline;
+  const double jump = config.depth_edge_jump;
   // Compared squared (the normals are unit vectors): no square root per pixel.
   const float min_cos2 = static_cast<float>(std::pow(std::cos(config.depth_max_incidence), 2));
   const Eigen::Matrix3f r = hits.world_from_optical.cast<float>();
-  const double b = config.depth_baseline;
-  const double jump = config.depth_edge_jump;
-  // One pass per row, from the projector's side (+x first for b > 0), so that the shadow's scan,
-  // the incidence and the outlines (right and lower neighbours) read each pixel once.
+  const std::vector<Eigen::Vector3f>& normal = *hits.normal;
   for (int v = 0; v < h; ++v) {
-    const Eigen::Vector3f row = r.col(1) * static_cast<float>((*hits.ray_y)[v]) + r.col(2);
-    double extreme = b >= 0.0 ? INFINITY : -INFINITY;
-    for (int k = 0; k < w; ++k) {
-      const int u = b >= 0.0 ? w - 1 - k : k;
-      const std::size_t i = static_cast<std::size_t>(v) * w + u;
-      const bool here = hit(i);
-      // Outlines: the correlation window straddles two depths (or depth and nothing) and fails.
-      if (edges) {
-        if (u + 1 < w) {
-          const bool there = hit(i + 1);
-          if (here != there || (here && std::abs(t[i] - t[i + 1]) > jump * std::min(t[i], t[i + 1])))
-            missing[i] = missing[i + 1] = 1;
-        }
-        if (v + 1 < h) {
-          const std::size_t j = i + static_cast<std::size_t>(w);
-          const bool there = hit(j);
-          if (here != there || (here && std::abs(t[i] - t[j]) > jump * std::min(t[i], t[j]))) missing[i] = missing[j] = 1;
+    const std::size_t row0 = static_cast<std::size_t>(v) * w;
+    const double* tr = &t[row0];
+    std::uint8_t* m = &missing[row0];
+    // Outlines: the correlation window straddles two depths (or depth and nothing) and fails.
+    // Branch-free: a miss is infinite, so two misses compare NaN (no jump), a miss and a hit differ.
+    if (jump > 0.0) {
+      for (int u = 0; u + 1 < w; ++u) {
+        const double a = tr[u], c = tr[u + 1];
+        const std::uint8_t j = ((a < 1e300) != (c < 1e300)) | (std::abs(a - c) > jump * std::min(a, c));
+        m[u] |= j;
+        m[u + 1] |= j;
+      }
+      if (v + 1 < h) {
+        const double* tn = tr + w;
+        std::uint8_t* mn = m + w;
+        for (int u = 0; u < w; ++u) {
+          const double a = tr[u], c = tn[u];
+          const std::uint8_t j = ((a < 1e300) != (c < 1e300)) | (std::abs(a - c) > jump * std::min(a, c));
+          m[u] |= j;
+          mn[u] |= j;
         }
       }
-      if (!here) continue;
-      // Grazing incidence: the pattern's dots smear along the surface beyond recognition.
-      if (grazing) {
-        const Eigen::Vector3f d = row + r.col(0) * static_cast<float>((*hits.ray_x)[u]);
-        const float dn = (*hits.primitive)[i] < 0 ? d.z() : (*hits.normal)[i].dot(d);
-        if (dn * dn < min_cos2 * d.squaredNorm()) missing[i] = 1;
+    }
+    // Grazing incidence: the pattern's dots smear along the surface beyond recognition.
+    if (config.depth_max_incidence > 0.0) {
+      const Eigen::Vector3f ray_row = r.col(1) * static_cast<float>((*hits.ray_y)[v]) + r.col(2);
+      for (int u = 0; u < w; ++u) {
+        const Eigen::Vector3f d = ray_row + r.col(0) * static_cast<float>((*hits.ray_x)[u]);
+        const float dn = normal[row0 + u].dot(d);
+        m[u] |= static_cast<std::uint8_t>((tr[u] < 1e300) & (dn * dn < min_cos2 * d.squaredNorm()));
       }
-      // Projector shadow. A point at normalized column x and depth z is lit from the projector's
-      // column x - b / z; along a row (an epipolar line) the projector sees the points in that
-      // order, so a point whose projector column lies beyond one already met, scanning from the
-      // projector's side, is hidden from it behind a nearer surface.
-      if (shadow) {
-        const double xp = (*hits.ray_x)[u] - b / t[i];
+    }
+    // Projector shadow. A point at normalized column x and depth z is lit from the projector's
+    // column x - b / z; along a row (an epipolar line) the projector sees the points in that order,
+    // so a point whose projector column lies beyond one already met, scanning from the projector's
+    // side, is hidden from it behind a nearer surface.
+    if (b != 0.0) {
+      double extreme = b > 0.0 ? INFINITY : -INFINITY;
+      for (int k = 0; k < w; ++k) {
+        const int u = b > 0.0 ? w - 1 - k : k;
+        if (!(tr[u] < 1e300)) continue;
+        const double xp = (*hits.ray_x)[u] - b / tr[u];
         if (b > 0.0 ? xp > extreme : xp < extreme) {
-          missing[i] = 1;
+          m[u] = 1;
         } else {
           extreme = xp;
         }

@@ -17,8 +17,7 @@ namespace safe_locomotion::sim::detail {
 struct DepthHits {
   int width{0}, height{0};
   const std::vector<double>* t{nullptr};
-  const std::vector<Eigen::Vector3f>* normal{nullptr};  ///< valid where `floor` is false
-  const std::vector<int>* primitive{nullptr};           ///< -1: the floor (normal +z)
+  const std::vector<Eigen::Vector3f>* normal{nullptr};  ///< world normal of every hit, unit length
   const std::vector<double>* ray_x{nullptr};            ///< (u - cx) / fx per column
   const std::vector<double>* ray_y{nullptr};            ///< (v - cy) / fy per row
   Eigen::Matrix3d world_from_optical{Eigen::Matrix3d::Identity()};

@@ -276,6 +276,7 @@ void RayCastCamera::render(const SceneView& scene, const Eigen::Isometry3d& worl
         t_hit_[i] = t;
         hit_material_[i] = scene.floor_material;
         hit_primitive_[i] = -1;
+        hit_normal_[i] = Eigen::Vector3f::UnitZ();
       }
     }
   }
@@ -357,7 +358,7 @@ void RayCastCamera::render(const SceneView& scene, const Eigen::Isometry3d& worl
 
   detail::DepthHits hits;
   hits.width = w, hits.height = h;
-  hits.t = &t_hit_, hits.normal = &hit_normal_, hits.primitive = &hit_primitive_;
+  hits.t = &t_hit_, hits.normal = &hit_normal_;
   hits.ray_x = &ray_x_, hits.ray_y = &ray_y_;
   hits.world_from_optical = r;
   detail::findMissingDepth(config_, hits, depth_missing_);

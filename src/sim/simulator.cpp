@@ -258,9 +258,14 @@ void Simulator::readSensors() {
 
   // F/T: the joint's force and torque on the body above (about that body's COM, world frame),
   // moved to the sensor origin, with the foot's own weight removed as an offset calibration does.
-  // A sensor in a dropout holds its last reading and stamp (its true wrench still decides a collapse).
-  const std::vector<Wrench> held = state_.wrenches;
-  const std::vector<double> held_time = state_.wrench_time;
+  // A sensor in a dropout holds its last reading and stamp (its true wrench still decides a collapse);
+  // copied only when a dropout exists (no allocation per step otherwise).
+  if (!dropouts_.empty()) {
+    held_wrenches_ = state_.wrenches;
+    held_times_ = state_.wrench_time;
+  }
+  const std::vector<Wrench>& held = held_wrenches_;
+  const std::vector<double>& held_time = held_times_;
   state_.wrenches.resize(w.sensors.size());
   state_.wrench_time.assign(w.sensors.size(), time_);
   for (std::size_t s = 0; s < w.sensors.size(); ++s) {
@@ -284,7 +289,7 @@ void Simulator::readSensors() {
       if (out.force.z() > w.materials[static_cast<std::size_t>(e.material)].collapse_force) e.collapsed = true;
     }
     detail::addWrenchErrors(config_, w.biases.wrenches[s], w.rng, out);
-    if (held.size() != w.sensors.size() || held_time.size() != w.sensors.size()) continue;
+    if (dropouts_.empty() || held.size() != w.sensors.size() || held_time.size() != w.sensors.size()) continue;
     for (const Dropout& d : dropouts_) {
       if (d.sensor != s || time_ < d.from || time_ >= d.until) continue;
       out = held[s];
