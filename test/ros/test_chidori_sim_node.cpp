@@ -1,10 +1,12 @@
 // rostest of chidori_sim (test/ros/chidori_sim.test, table3_bench world): it publishes simulated
 // time, the robot's weight on the F/T topics, joint states, tf down to the soles, both RGBD
-// cameras with ground-truth labels; pause/step/reset services work and bad input changes nothing.
+// cameras with ground-truth labels; contacts other than the soles' on body_contacts; pause/step/reset
+// services work and bad input changes nothing.
 #include <geometry_msgs/WrenchStamped.h>
 #include <gtest/gtest.h>
 #include <ros/ros.h>
 #include <rosgraph_msgs/Clock.h>
+#include <safe_locomotion/BodyContactArray.h>
 #include <safe_locomotion/ResetSimulation.h>
 #include <safe_locomotion/Status.h>
 #include <safe_locomotion/StepSimulation.h>
@@ -215,6 +217,32 @@ TEST_F(ChidoriSimNode, ResetReloadsAndRejectsBadWorlds) {
   ASSERT_TRUE(left.waitFor(fresh));
   ASSERT_TRUE(right.waitFor(fresh));
   EXPECT_NEAR((left.get().wrench.force.z + right.get().wrench.force.z) / kWeight, 1.0, 0.01) << "standing again";
+}
+
+TEST_F(ChidoriSimNode, ReportsContactsOtherThanTheSoles) {
+  using safe_locomotion::Status;
+  std::string shin_world, dir;
+  ASSERT_TRUE(ros::param::get("/test_shin_world", shin_world));
+  ASSERT_TRUE(ros::param::get("/test_world_dir", dir));
+  Latest<safe_locomotion::BodyContactArray> contacts(nh_, "/body_contacts");
+  ros::WallDuration(0.5).sleep();  // connected before the contact begins
+  safe_locomotion::ResetSimulation reset;
+  reset.request.world = shin_world;
+  ASSERT_TRUE(ros::service::waitForService("/chidori_sim/reset", ros::Duration(20.0)));
+  ASSERT_TRUE(ros::service::call("/chidori_sim/reset", reset));
+  ASSERT_EQ(reset.response.status.code, Status::OK) << reset.response.status.message;
+  const auto shin = [](const safe_locomotion::BodyContactArray& m) {
+    for (const auto& c : m.contacts)
+      if (c.link == "l_shank_link" && c.object == "shin_box" && c.force.x < -20.0 && c.points > 0) return true;
+    return false;
+  };
+  EXPECT_TRUE(contacts.waitFor(shin)) << "no l_shank_link contact with shin_box pushing it back";
+  EXPECT_EQ(contacts.get().header.frame_id, "map");
+  // Back on the flat world: the contact ends, and an empty message says so.
+  reset.request.world = dir + "/flat.yaml";
+  ASSERT_TRUE(ros::service::call("/chidori_sim/reset", reset));
+  ASSERT_EQ(reset.response.status.code, Status::OK) << reset.response.status.message;
+  EXPECT_TRUE(contacts.waitFor([](const auto& m) { return m.contacts.empty(); })) << "the end of the contact";
 }
 
 }  // namespace

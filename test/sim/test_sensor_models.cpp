@@ -14,10 +14,13 @@
 namespace safe_locomotion::sim {
 namespace {
 
+// The shipped sensor model, with the F/T biases (off by default) switched on.
 SimConfig noisyConfig(std::uint32_t seed) {
-  SimConfig c;  // the shipped sensor model
+  SimConfig c;
   c.cameras_enabled = false;
   c.seed = seed;
+  c.force_bias = 0.5;
+  c.torque_bias = 0.02;
   return c;
 }
 
@@ -68,8 +71,8 @@ ErrorStats errors(std::uint32_t seed, int steps) {
 }
 
 TEST(SensorModels, NoiseHasTheConfiguredSpreadAroundAConstantBias) {
-  const SimConfig d;
-  ASSERT_GT(d.force_noise, 0.0) << "F/T noise must be on by default";
+  ASSERT_GT(SimConfig().force_noise, 0.0) << "F/T noise must be on by default";
+  const SimConfig d = noisyConfig(1);
   const int n = 3000;
   const ErrorStats s = errors(1, n);
   for (int i = 0; i < 3; ++i) {
@@ -81,6 +84,7 @@ TEST(SensorModels, NoiseHasTheConfiguredSpreadAroundAConstantBias) {
   }
   // The biases: drawn with the configured spread, so not zero, and not wildly beyond it (5 sigma).
   EXPECT_GT(s.force_mean.norm(), 5 * d.force_noise / std::sqrt(n)) << "no force bias";
+  EXPECT_GT(s.torque_mean.norm(), 5 * d.torque_noise / std::sqrt(n)) << "no torque bias";
   EXPECT_LT(s.force_mean.cwiseAbs().maxCoeff(), 5 * d.force_bias);
   EXPECT_GT(s.gyro_mean.norm(), 5 * d.gyro_noise / std::sqrt(n)) << "no gyro bias";
   EXPECT_LT(s.gyro_mean.cwiseAbs().maxCoeff(), 5 * d.gyro_bias);
@@ -99,7 +103,7 @@ TEST(SensorModels, BiasIsConstantWithinARunAndDrawnFromTheSeed) {
   EXPECT_GT((first.gyro_mean - other.gyro_mean).norm(), 1e-4);
 }
 
-TEST(SensorModels, WeightOnTheSensorsWithTheDefaultModel) {
+TEST(SensorModels, WeightOnTheSensorsWithNoiseAndBias) {
   Simulator sim(RobotModel::fromFile(test::kUrdfPath), noisyConfig(1), test::flatScenario());
   const double weight = sim.robotMass() * sim.config().gravity;
   sim.run(1.0);

@@ -171,6 +171,8 @@ class Simulator {
     double from{0.0}, until{0.0};  ///< [s]
   };
   std::vector<Dropout> dropouts_;  ///< F/T streams that stop (setForceSensorDropout, config)
+  std::vector<Wrench> held_wrenches_;  ///< scratch: the readings before this step's, while dropouts exist
+  std::vector<double> held_times_;
   std::vector<BodyContact> body_contacts_, previous_contacts_;
   std::uint64_t body_contact_onsets_{0};
 };
