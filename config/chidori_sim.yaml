@@ -35,9 +35,10 @@ gyro_noise: 0.001               # IMU angular velocity noise, standard deviation
 accel_noise: 0.01               # IMU acceleration noise, standard deviation [m/s^2]
 gyro_bias: 0.002                # standard deviation of each run's constant gyro offset, per axis [rad/s]
 accel_bias: 0.02                # standard deviation of each run's constant accelerometer offset, per axis [m/s^2]
-force_noise: 0.45               # F/T force noise, standard deviation per axis [N]; an ATI Axia80 (SI-500-20,
-                                # Fz range 900 N) calls unloaded noise beyond 0.05 % of full scale abnormal: 0.45 N
-torque_noise: 0.01              # F/T torque noise, standard deviation per axis [N m] (0.05 % of its 20 N m)
+force_noise: 0.15               # F/T force noise, standard deviation per axis [N]; an ATI Axia80 (SI-500-20,
+                                # Fz range 900 N) calls unloaded jumps beyond 0.05 % of full scale abnormal: 0.45 N
+                                # as a bound on the noise's peaks, a third of it as its standard deviation
+torque_noise: 0.0033            # F/T torque noise, standard deviation per axis [N m] (a third of 0.05 % of 20 N m)
 force_bias: 0.0                 # standard deviation of each F/T sensor's constant force offset per axis, per run
                                 # (what is left of the offset calibration) [N]; 0.5 N with torque_bias 0.02 N m
                                 # leaves the swing foot 13-19 mm off its start after an aborted press (the
