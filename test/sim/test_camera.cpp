@@ -179,9 +179,9 @@ TEST(Camera, DepthIsMissingInTheShadowOnOutlinesAndAtGrazingIncidence) {
   CameraConfig config = exactCamera();
   const CameraConfig shipped;
   config.depth_max_incidence = shipped.depth_max_incidence;
-  config.depth_baseline = shipped.depth_baseline;
-  config.depth_edge_jump = shipped.depth_edge_jump;
-  ASSERT_GT(config.depth_baseline, 0.0);
+  // The shadow and outline models are off by default (config/chidori_sim.yaml); their figures:
+  config.depth_baseline = 0.075;
+  config.depth_edge_jump = 0.05;
   const RayCastCamera camera(config);
   const CameraIntrinsics& k = camera.intrinsics();
   // A 0.3 m tall block under a camera 1.2 m up: its top at 0.9 m, the floor at 1.2 m.
