@@ -19,6 +19,8 @@ if(CATKIN_ENABLE_TESTING)
   add_dependencies(test_execute_footsteps chidori_sim ${${PROJECT_NAME}_EXPORTED_TARGETS})
   # Hostile requests to every interface of chidori_sim (Python; scripts/soak --fuzz runs it longer).
   add_rostest(test/ros/hostile_chidori_sim.test DEPENDENCIES chidori_sim)
+  # Paper section V-C: walk to the sponge, press it, replan, walk to the metal frame, press it.
+  add_rostest(test/ros/fig9_ascertainment.test DEPENDENCIES chidori_sim safety_cost_db footstep_planner foothold_ascertainment)
 endif()
 
 install(TARGETS chidori_sim ${PROJECT_NAME}_sim_ros

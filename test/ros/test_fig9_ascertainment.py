@@ -31,7 +31,9 @@ class Fig9AscertainmentTest(unittest.TestCase):
         self.fallen = self.fallen or msg.data
 
     def plan(self):
-        request = PlanFootstepsRequest(use_current_start=True, time_limit=60.0)
+        # 2e6 expansions: the replan after both measurements, with the heuristic kept across the cost
+        # rise (stale_heuristic_weight), hit the node's default 2e5 (the planner issue).
+        request = PlanFootstepsRequest(use_current_start=True, time_limit=60.0, max_expansions=2000000)
         request.goal.header.frame_id = 'map'
         request.goal.pose.position.x, request.goal.pose.position.y = GOAL
         request.goal.pose.orientation.w = 1.0
