@@ -200,17 +200,6 @@ TEST(AscertainmentMotion, TheSwingClearsThePlannersSwingHeight) {
     ASSERT_TRUE(r.outcome.status.isOk()) << r.outcome.status.message;
     EXPECT_NEAR(apex, std::max(c.motion.lift_height, swing_height), 1e-3) << swing_height;
   }
-  AscertainmentMotion motion(c.motion, c.balancer, robot::StepEnvelope{}, c.estimator);
-  AscertainmentStart s;
-  s.soles = kStance;
-  s.cog = Eigen::Vector3d(0, 0, 0.7);
-  s.standing = true;
-  AscertainmentRequest bad;
-  bad.target = pose(0.3, -0.1);
-  for (const double h : {-0.01, 0.3, std::nan("")}) {
-    bad.swing_height = h;
-    EXPECT_EQ(motion.start(bad, s).code, StatusCode::kInvalidArgument) << h;
-  }
 }
 
 TEST(AscertainmentMotion, SameStiffnessAtAnyUpdateRate) {
@@ -279,6 +268,11 @@ TEST(AscertainmentMotion, RefusesWhatItCannotDo) {
   AscertainmentRequest nan = req;
   nan.target.translation().x() = std::nan("");
   EXPECT_EQ(motion.start(nan, s).code, StatusCode::kInvalidArgument);
+  for (const double h : {-0.01, 0.3, std::nan("")}) {
+    AscertainmentRequest bad = req;
+    bad.swing_height = h;
+    EXPECT_EQ(motion.start(bad, s).code, StatusCode::kInvalidArgument) << "swing height " << h;
+  }
   EXPECT_FALSE(motion.active());
   EXPECT_TRUE(motion.start(req, s).isOk());
   EXPECT_EQ(motion.start(req, s).code, StatusCode::kBusy);
