@@ -46,7 +46,8 @@ const Eigen::Vector3d& CopStabilizer::update(std::size_t j, double dt, const Bod
   if (active) {
     const double height = std::max(0.3, target.cog.z() - target.zmp_reference.z());
     const double omega = std::sqrt(9.80665 / height);
-    const Eigen::Vector3d error = (com_ - target.cog) + (com_velocity_ - target.cog_velocity) / omega;
+    const Eigen::Vector3d error = ((com_ - input.measured_sole.translation()) - (target.cog - input.sole.translation())) +
+                                  (com_velocity_ - target.cog_velocity) / omega;
     dcm_error_ = error.head<2>();
     // The desired CoP in the sole's frame, kept inside the sole: beyond its edge no tilt helps.
     const Eigen::Matrix3d axes = input.sole.linear();

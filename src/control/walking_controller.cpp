@@ -264,6 +264,7 @@ BodyTarget WalkingController::compensateTilt(const MeasuredState& measured, cons
     cop.single_support = mode_ == ControllerMode::kWalking && loaded && !target.support[1 - j];
     cop.measured = balance.feet[j];
     cop.sole = target.sole[j];
+    cop.measured_sole = measured.feet[j].sole_pose;
     cop.sole_size = measured.feet[j].sole_size;
     const Eigen::Vector3d turn = sole_tilt_[j] + cop_.update(j, dt(), target, cop);
     if (turn.norm() > 1e-9) {

@@ -40,6 +40,9 @@ struct SoleCopInput {
   bool single_support{false};  ///< the only sole the plan loads, and it bears load now
   FootZmp measured;            ///< its measured CoP and normal force
   Eigen::Isometry3d sole{Eigen::Isometry3d::Identity()};  ///< the sole's commanded pose [m]
+  /// The sole's measured (estimated) pose: the COM is compared with the plan relative to the sole,
+  /// as the estimate and the controller's targets part by their drift [m].
+  Eigen::Isometry3d measured_sole{Eigen::Isometry3d::Identity()};
   Eigen::Vector2d sole_size{0.22, 0.13};                  ///< [m]
 };
 
