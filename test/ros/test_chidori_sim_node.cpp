@@ -85,9 +85,31 @@ TEST_F(ChidoriSimNode, PublishesWeightJointsImuAndTf) {
 
   Latest<sensor_msgs::JointState> joints(nh_, "/joint_states");
   ASSERT_TRUE(joints.waitFor([](const auto& j) { return j.name.size() == 12 && j.position.size() == 12; }));
-  Latest<sensor_msgs::Imu> imu(nh_, "/imu");
-  ASSERT_TRUE(imu.waitFor([](const auto& m) { return m.header.stamp.toSec() > 0.5; }));
-  EXPECT_NEAR(imu.get().linear_acceleration.z, 9.80665, 0.1);
+  // The accelerometer averaged over 200 samples: one sample carries ~0.1 m/s^2 of solver jitter on
+  // top of the model's noise and per-run bias (0.01 and 0.02 m/s^2; 9.93 was seen in one sample).
+  std::mutex imu_mutex;
+  double imu_sum = 0.0;
+  int imu_count = 0;
+  ros::Subscriber imu_sub = nh_.subscribe<sensor_msgs::Imu>("/imu", 1000, [&](const sensor_msgs::ImuConstPtr& m) {
+    const std::lock_guard<std::mutex> lock(imu_mutex);
+    if (m->header.stamp.toSec() > 0.5 && imu_count < 200) {
+      imu_sum += m->linear_acceleration.z;
+      ++imu_count;
+    }
+  });
+  const ros::WallTime imu_deadline = ros::WallTime::now() + ros::WallDuration(30.0);
+  while (ros::WallTime::now() < imu_deadline) {
+    {
+      const std::lock_guard<std::mutex> lock(imu_mutex);
+      if (imu_count >= 200) break;
+    }
+    ros::WallDuration(0.01).sleep();
+  }
+  {
+    const std::lock_guard<std::mutex> lock(imu_mutex);
+    ASSERT_EQ(imu_count, 200) << "IMU samples";
+    EXPECT_NEAR(imu_sum / imu_count, 9.80665, 0.1);
+  }
   Latest<std_msgs::Bool> fallen(nh_, "/chidori_sim/fallen");
   ASSERT_TRUE(fallen.waitFor([](const auto&) { return true; }));
   EXPECT_FALSE(fallen.get().data);
