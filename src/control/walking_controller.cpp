@@ -368,7 +368,7 @@ const ControllerOutput& WalkingController::update(const MeasuredState& measured)
   }
   measured_soles_ = {measured.feet[0].sole_pose, measured.feet[1].sole_pose};
   const BalanceState balance = evaluateBalance(measured.feet, config_.balance);
-  cop_.measureCom(measuredCom(measured, balance), dt());
+  if (cop_.enabled()) cop_.measureCom(measuredCom(measured, balance), dt());  // a leg FK and the mass model's COM
   BodyTarget commanded = keepInReach(compensateTilt(measured, balance, compensateCompliance(current_)));
   BodyIkResult ik = solveIkWithinLimits(commanded);
   landing_.apply(dt(), commanded, {measured.feet[0].sole_pose, measured.feet[1].sole_pose}, measured.joints, body_,
