@@ -96,7 +96,7 @@ MeasuredState ControllerHost::measure(const robot::RobotMeasurement& m) {
   legReadings(m, q, normal);
   const double dt = last_sample_ >= 0.0 ? m.time - last_sample_ : 0.0;
   last_sample_ = m.time;
-  const StateEstimate& e = estimator_->update(dt, q, normal, m.imu.orientation);
+  const StateEstimate& e = estimator_->update(dt, q, normal, m.imu.orientation, m.imu.angular_velocity);
   MeasuredState s;
   s.time = e.valid ? m.time : std::nan("");  // the controller holds its references on an invalid sample
   s.joints = q;

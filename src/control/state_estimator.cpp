@@ -11,6 +11,8 @@ namespace safe_locomotion::control {
 std::string validate(const EstimatorParameters& p) {
   if (!(p.contact_off >= 0.0 && p.contact_on > p.contact_off && std::isfinite(p.contact_on)))
     return "estimator: need 0 <= contact_off < contact_on [N]";
+  if (!(p.gyro_bias_time > 0.0 && std::isfinite(p.gyro_bias_time))) return "estimator: gyro_bias_time must be > 0 [s]";
+  if (!(p.rest_rate >= 0.0 && std::isfinite(p.rest_rate))) return "estimator: rest_rate must be >= 0 [rad/s]";
   return "";
 }
 
@@ -76,6 +78,7 @@ std::string StateEstimator::reset(const std::array<Eigen::Isometry3d, 2>& soles)
   estimate_ = StateEstimate{};
   estimate_.anchor = Leg::kLeft;
   estimate_.sole = soles;
+  heading_tracked_ = false;  // the heading starts from the new soles; the gyro's bias stays learned
   initialized_ = true;
   return "";
 }
@@ -100,9 +103,11 @@ std::string StateEstimator::resetAtOrigin(const std::array<LegJoints, 2>& joints
 
 const StateEstimate& StateEstimator::update(double dt, const std::array<LegJoints, 2>& joints,
                                             const std::array<double, 2>& normal_force,
-                                            const std::optional<Eigen::Quaterniond>& imu_orientation) {
+                                            const std::optional<Eigen::Quaterniond>& imu_orientation,
+                                            const std::optional<Eigen::Vector3d>& imu_angular_velocity) {
   if (!initialized_ || !std::isfinite(dt) || !joints[0].allFinite() || !joints[1].allFinite() || !std::isfinite(normal_force[0]) ||
-      !std::isfinite(normal_force[1]) || (imu_orientation && !imu_orientation->coeffs().allFinite())) {
+      !std::isfinite(normal_force[1]) || (imu_orientation && !imu_orientation->coeffs().allFinite()) ||
+      (imu_angular_velocity && !imu_angular_velocity->allFinite())) {
     estimate_.valid = false;
     return estimate_;
   }
@@ -120,12 +125,13 @@ const StateEstimate& StateEstimator::update(double dt, const std::array<LegJoint
   }
   filterSprings(dt, normal_force);
   if (first) anchor_ground_ = groundUnder(anchor_ground_, rubber_compression_[index(estimate_.anchor)]);
-  compute(joints, imu_orientation);
+  compute(dt, joints, imu_orientation, imu_angular_velocity);
   return estimate_;
 }
 
-void StateEstimator::compute(const std::array<LegJoints, 2>& joints,
-                             const std::optional<Eigen::Quaterniond>& imu_orientation) {
+void StateEstimator::compute(double dt, const std::array<LegJoints, 2>& joints,
+                             const std::optional<Eigen::Quaterniond>& imu_orientation,
+                             const std::optional<Eigen::Vector3d>& imu_angular_velocity) {
   // Each leg's forward kinematics once: the sensor sits above the spring, the sole below it.
   const std::array<Eigen::Isometry3d, 2> nominal{legForwardKinematics(model_.legs[0], joints[0]),
                                                  legForwardKinematics(model_.legs[1], joints[1])};
@@ -135,7 +141,8 @@ void StateEstimator::compute(const std::array<LegJoints, 2>& joints,
   const Eigen::Isometry3d anchor = anchor_ground_ * Eigen::Translation3d(0.0, 0.0, -rubber_compression_[a]);
   // Waist orientation: heading through the anchor's kinematics (the IMU's yaw drifts on a real
   // robot), tilt from the IMU (a loaded sole rolls on its rubber, which the encoders cannot see).
-  Eigen::Matrix3d waist_rotation = anchor.linear() * in_waist[a].linear().transpose();
+  const Eigen::Matrix3d kinematic = anchor.linear() * in_waist[a].linear().transpose();
+  Eigen::Matrix3d waist_rotation = kinematic;
   if (imu_orientation && parameters_.use_imu_tilt) {
     const Eigen::Matrix3d imu_waist = imu_orientation->normalized().toRotationMatrix() *
                                       model_.imu_in_waist.linear().transpose();
@@ -145,6 +152,8 @@ void StateEstimator::compute(const std::array<LegJoints, 2>& joints,
     const Eigen::Matrix3d level = withYaw(imu_waist, 0.0);
     const double twist = twistAboutVertical(level * in_waist[a].linear() * anchor.linear().transpose());
     waist_rotation = Eigen::AngleAxisd(-twist, Eigen::Vector3d::UnitZ()).toRotationMatrix() * level;
+    if (imu_angular_velocity && parameters_.use_gyro_heading)
+      waist_rotation = gyroHeading(dt, waist_rotation, kinematic, *imu_angular_velocity);
   }
   Eigen::Isometry3d waist = Eigen::Isometry3d::Identity();
   waist.linear() = waist_rotation;
@@ -159,6 +168,31 @@ void StateEstimator::compute(const std::array<LegJoints, 2>& joints,
     estimate_.sensor[j] = waist * nominal[j] * model_.sensor_in_sole[j];
   }
   estimate_.valid = true;
+}
+
+Eigen::Matrix3d StateEstimator::gyroHeading(double dt, const Eigen::Matrix3d& waist_rotation,
+                                            const Eigen::Matrix3d& kinematic, const Eigen::Vector3d& gyro) {
+  // A loaded sole twists a little on the ground (0.1-0.4 deg a step onto and off a tilting metal
+  // frame), which the kinematic heading cannot see: over a 14-step walk they added to 0.65 deg,
+  // 3 cm at 3 m. The gyro sees them; its constant bias is learned while the robot stands still,
+  // where the kinematic heading is exact.
+  Eigen::Matrix3d result = waist_rotation;
+  if (heading_tracked_ && dt > 0.0) {
+    const double kinematic_rate = Eigen::AngleAxisd(last_kinematic_rotation_.transpose() * kinematic).angle() / dt;
+    if (estimate_.loaded[0] && estimate_.loaded[1] && kinematic_rate < parameters_.rest_rate) {
+      bias_time_ = std::min(bias_time_ + dt, parameters_.gyro_bias_time);
+      gyro_bias_ += (gyro - gyro_bias_) * (dt / bias_time_);  // a running mean, then a low-pass
+    }
+    const Eigen::Vector3d rate = model_.imu_in_waist.linear() * (gyro - gyro_bias_);  // waist frame
+    const double speed = rate.norm();
+    const Eigen::Matrix3d turned =
+        speed > 0.0 ? Eigen::Matrix3d(last_waist_rotation_ * Eigen::AngleAxisd(speed * dt, rate / speed)) : last_waist_rotation_;
+    result = withYaw(waist_rotation, yawOf(turned));
+  }
+  heading_tracked_ = true;
+  last_waist_rotation_ = result;
+  last_kinematic_rotation_ = kinematic;
+  return result;
 }
 
 }  // namespace safe_locomotion::control

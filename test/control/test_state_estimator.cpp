@@ -1,6 +1,7 @@
 // State estimation from encoders, F/T and IMU: with exact joint readings the estimate reproduces the
 // true soles and waist; the anchor moves to the other sole when the old one unloads; the leg
-// compliance is folded in from the force; the IMU's heading is not trusted; bad samples are refused.
+// compliance is folded in from the force; the IMU's heading is not trusted, its gyro is (with its
+// bias learned while standing still); bad samples are refused.
 #include "safe_locomotion/control/leg_kinematics.hpp"
 #include "safe_locomotion/control/state_estimator.hpp"
 
@@ -125,6 +126,47 @@ TEST(StateEstimator, LegComplianceAndRubberAreSpringDampersDrivenByTheForce) {
   EXPECT_NEAR(estimator.estimate().sole[0].translation().z(), -(800 - 400) / 3.0e5, 1e-9);
 }
 
+// A loaded sole that twists on the ground turns the whole robot with it; the joints do not change,
+// so only the gyro sees it. Its bias is learned while both feet stand still.
+TEST(StateEstimator, TheGyroSeesATwistOfTheLoadedSoleAndItsBiasIsLearnedAtRest) {
+  Rig rig;
+  StateEstimator estimator(rig.model, {});
+  const std::array<Eigen::Isometry3d, 2> soles{pose(0.0, 0.1, 0.0), pose(0.0, -0.1, 0.0)};
+  ASSERT_EQ(estimator.reset(soles), "");
+  const Eigen::Isometry3d waist = pose(0.0, 0.0, 0.6);
+  const Eigen::Quaterniond upright(waist.linear());
+  const std::array<LegJoints, 2> standing = rig.joints(waist, soles);
+  const Eigen::Vector3d bias(0.002, -0.003, 0.004);
+  // 3 s standing: the gyro reads only its bias.
+  for (int i = 0; i < 3000; ++i) ASSERT_TRUE(estimator.update(0.001, standing, {330, 330}, upright, bias).valid);
+  EXPECT_LT((estimator.gyroBias() - bias).norm(), 1e-9);
+  EXPECT_NEAR(yawOf(estimator.estimate().waist), 0.0, 1e-9);
+  // On the left foot alone, the robot twists 0.01 rad about that sole over 0.5 s: same joints, the
+  // gyro reads the turn plus its bias.
+  const Eigen::Isometry3d swing = pose(0.0, -0.1, 0.05);
+  const std::array<LegJoints, 2> single = rig.joints(waist, {soles[0], swing});
+  const double twist = 0.01;
+  for (int i = 0; i < 500; ++i) {
+    const double yaw = twist * (i + 1) / 500.0;
+    const Eigen::Quaterniond imu(Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()) * upright);
+    ASSERT_TRUE(estimator.update(0.001, single, {660, 0}, imu, bias + Eigen::Vector3d(0, 0, twist / 0.5)).valid);
+  }
+  const StateEstimate& e = estimator.estimate();
+  EXPECT_NEAR(yawOf(e.waist), twist, 1e-5);
+  EXPECT_NEAR(yawOf(e.sole[0]), twist, 1e-5) << "the anchor turned with the robot";
+  EXPECT_LT(distance(e.sole[0], soles[0]), 1e-9) << "about its own place";
+  EXPECT_LT((estimator.gyroBias() - bias).norm(), 1e-9) << "nothing learned while on one foot";
+  // Without the gyro the anchor's kinematics keep the old heading: the twist is invisible.
+  EstimatorParameters kinematic_only;
+  kinematic_only.use_gyro_heading = false;
+  StateEstimator blind(rig.model, kinematic_only);
+  ASSERT_EQ(blind.reset(soles), "");
+  blind.update(0.001, standing, {330, 330}, upright, bias);
+  blind.update(0.001, single, {660, 0}, Eigen::Quaterniond(Eigen::AngleAxisd(twist, Eigen::Vector3d::UnitZ()) * upright),
+               bias + Eigen::Vector3d(0, 0, twist / 0.001));
+  EXPECT_NEAR(yawOf(blind.estimate().waist), 0.0, 1e-9);
+}
+
 TEST(StateEstimator, ResetAtOriginPutsTheFrameBetweenTheFeet) {
   Rig rig;
   StateEstimator estimator(rig.model, {});
@@ -155,6 +197,11 @@ TEST(StateEstimator, BadSamplesAndParametersAreRefused) {
   EstimatorParameters p;
   p.contact_off = p.contact_on;
   EXPECT_THROW(StateEstimator(rig.model, p), std::invalid_argument);
+  EstimatorParameters no_bias_time;
+  no_bias_time.gyro_bias_time = 0.0;
+  EXPECT_THROW(StateEstimator(rig.model, no_bias_time), std::invalid_argument);
+  const Eigen::Vector3d nan_rate(0.0, 0.0, std::nan(""));
+  EXPECT_FALSE(estimator.update(0.001, q, {300, 300}, Eigen::Quaterniond::Identity(), nan_rate).valid) << "NaN gyro";
 }
 
 }  // namespace

@@ -1,7 +1,7 @@
 // Where the robot is, from what a real robot measures: the stance sole is the anchor (it does not
 // move while it carries load), leg kinematics from the joint encoders (with the legs' lumped
 // compliance, which the encoders do not see, modelled from the measured force) and the waist IMU
-// for the tilt. The anchor is the ground under the sole (the rubber's compression is modelled from
+// for the tilt and, through its gyro, the heading. The anchor is the ground under the sole (the rubber's compression is modelled from
 // the force, so a sole that takes more load sinks). Gives the sole poses and the waist / base poses
 // in the odometry frame. ROS-free.
 #pragma once
@@ -33,6 +33,11 @@ struct EstimatorParameters {
   double contact_on{50.0};   ///< a foot becomes loaded above this normal force [N] (hrpsys Stabilizer)
   double contact_off{25.0};  ///< and unloaded below this one [N], < contact_on
   bool use_imu_tilt{true};   ///< waist roll and pitch from the IMU (else from the anchor sole)
+  /// Waist heading from the gyro integrated (its bias learned while the robot stands still), else
+  /// from the anchor's kinematics, which cannot see a loaded sole twisting on the ground.
+  bool use_gyro_heading{true};
+  double gyro_bias_time{2.0};  ///< the bias is the mean gyro rate over this much standing still [s]
+  double rest_rate{0.02};      ///< standing still: both feet loaded, the waist turning slower than this [rad/s]
 };
 
 /// Empty when valid, else why not.
@@ -60,10 +65,11 @@ class StateEstimator {
   std::string resetAtOrigin(const std::array<LegJoints, 2>& joints, const std::array<double, 2>& normal_force);
 
   /// One sample `dt` after the last [s]: leg joints [rad], the normal force of each F/T sensor along
-  /// its z [N], the waist IMU orientation (world from IMU; none: tilt from the anchor sole). Returns
-  /// the new estimate.
+  /// its z [N], the waist IMU orientation (world from IMU; none: tilt from the anchor sole) and its
+  /// gyro (IMU frame [rad/s]; none: the heading from the anchor). Returns the new estimate.
   const StateEstimate& update(double dt, const std::array<LegJoints, 2>& joints, const std::array<double, 2>& normal_force,
-                              const std::optional<Eigen::Quaterniond>& imu_orientation);
+                              const std::optional<Eigen::Quaterniond>& imu_orientation,
+                              const std::optional<Eigen::Vector3d>& imu_angular_velocity = std::nullopt);
 
   const StateEstimate& estimate() const { return estimate_; }
   bool initialized() const { return initialized_; }
@@ -71,12 +77,19 @@ class StateEstimator {
   /// Sole frame in the waist frame from the encoders with the leg's compliance deflection `deflection`
   /// [m] folded in (the foot moves up the sensor's z by it).
   Eigen::Isometry3d soleInWaist(Leg leg, const LegJoints& q, double deflection) const;
+  /// The gyro bias learned so far (IMU frame) [rad/s].
+  const Eigen::Vector3d& gyroBias() const { return gyro_bias_; }
   /// Current deflection of the leg compliance and compression of the rubber, by leg [m].
   const std::array<double, 2>& legDeflection() const { return leg_deflection_; }
   const std::array<double, 2>& rubberCompression() const { return rubber_compression_; }
 
  private:
-  void compute(const std::array<LegJoints, 2>& joints, const std::optional<Eigen::Quaterniond>& imu_orientation);
+  void compute(double dt, const std::array<LegJoints, 2>& joints, const std::optional<Eigen::Quaterniond>& imu_orientation,
+               const std::optional<Eigen::Vector3d>& imu_angular_velocity);
+  /// `waist_rotation` (tilt from the IMU, heading from the anchor `kinematic`) turned to the heading
+  /// the gyro has tracked since the last tick; learns the gyro's bias while standing still.
+  Eigen::Matrix3d gyroHeading(double dt, const Eigen::Matrix3d& waist_rotation, const Eigen::Matrix3d& kinematic,
+                              const Eigen::Vector3d& gyro);
   /// `nominal` (the encoders' sole in the waist) with the leg's deflection folded in.
   Eigen::Isometry3d deflected(Leg leg, const Eigen::Isometry3d& nominal, double deflection) const;
   /// Settles the spring-damper states to the forces (after a reset) or advances them by dt.
@@ -91,6 +104,12 @@ class StateEstimator {
   std::array<double, 2> leg_deflection_{0.0, 0.0};      ///< [m]
   std::array<double, 2> rubber_compression_{0.0, 0.0};  ///< [m]
   bool springs_settled_{false};
+  // Gyro heading: the last tick's waist rotation (estimate and anchor kinematics alone) and the bias.
+  bool heading_tracked_{false};
+  Eigen::Matrix3d last_waist_rotation_{Eigen::Matrix3d::Identity()};
+  Eigen::Matrix3d last_kinematic_rotation_{Eigen::Matrix3d::Identity()};
+  Eigen::Vector3d gyro_bias_{Eigen::Vector3d::Zero()};
+  double bias_time_{0.0};  ///< standing still averaged into the bias so far, up to gyro_bias_time [s]
   StateEstimate estimate_;
 };
 
