@@ -13,6 +13,7 @@ std::string validate(const EstimatorParameters& p) {
     return "estimator: need 0 <= contact_off < contact_on [N]";
   if (!(p.gyro_bias_time > 0.0 && std::isfinite(p.gyro_bias_time))) return "estimator: gyro_bias_time must be > 0 [s]";
   if (!(p.rest_rate >= 0.0 && std::isfinite(p.rest_rate))) return "estimator: rest_rate must be >= 0 [rad/s]";
+  if (!(p.rest_time >= 0.0 && std::isfinite(p.rest_time))) return "estimator: rest_time must be >= 0 [s]";
   return "";
 }
 
@@ -79,6 +80,7 @@ std::string StateEstimator::reset(const std::array<Eigen::Isometry3d, 2>& soles)
   estimate_.anchor = Leg::kLeft;
   estimate_.sole = soles;
   heading_tracked_ = false;  // the heading starts from the new soles; the gyro's bias stays learned
+  rest_duration_ = 0.0;
   initialized_ = true;
   return "";
 }
@@ -174,20 +176,29 @@ Eigen::Matrix3d StateEstimator::gyroHeading(double dt, const Eigen::Matrix3d& wa
                                             const Eigen::Matrix3d& kinematic, const Eigen::Vector3d& gyro) {
   // A loaded sole twists a little on the ground (0.1-0.4 deg a step onto and off a tilting metal
   // frame), which the kinematic heading cannot see: over a 14-step walk they added to 0.65 deg,
-  // 3 cm at 3 m. The gyro sees them; its constant bias is learned while the robot stands still,
-  // where the kinematic heading is exact.
+  // 3 cm at 3 m. The gyro sees them. Its constant bias is calibrated once, over the first
+  // gyro_bias_time the robot stands still (as a real robot does at start-up): the rests between
+  // walks are no calibration, the whole robot still sways on its soles' rubber in yaw there, which
+  // the encoders do not see (learning there put the bias 1e-4 rad/s off, 0.7 deg over 90 s).
+  // Until the bias is calibrated the heading stays the kinematic one.
   Eigen::Matrix3d result = waist_rotation;
   if (heading_tracked_ && dt > 0.0) {
-    const double kinematic_rate = Eigen::AngleAxisd(last_kinematic_rotation_.transpose() * kinematic).angle() / dt;
-    if (estimate_.loaded[0] && estimate_.loaded[1] && kinematic_rate < parameters_.rest_rate) {
-      bias_time_ = std::min(bias_time_ + dt, parameters_.gyro_bias_time);
-      gyro_bias_ += (gyro - gyro_bias_) * (dt / bias_time_);  // a running mean, then a low-pass
+    const Eigen::AngleAxisd kinematic_turn(last_kinematic_rotation_.transpose() * kinematic);
+    const double kinematic_yaw_rate = kinematic_turn.axis().z() * kinematic_turn.angle() / dt;  // about the waist's z
+    const bool still = estimate_.loaded[0] && estimate_.loaded[1] && std::abs(kinematic_yaw_rate) < parameters_.rest_rate;
+    rest_duration_ = still ? rest_duration_ + dt : 0.0;
+    const Eigen::Vector3d measured = model_.imu_in_waist.linear() * gyro;  // waist frame
+    if (rest_duration_ >= parameters_.rest_time && bias_time_ < parameters_.gyro_bias_time) {
+      bias_time_ += dt;
+      gyro_bias_ += (measured - gyro_bias_) * (dt / bias_time_);  // the running mean
     }
-    const Eigen::Vector3d rate = model_.imu_in_waist.linear() * (gyro - gyro_bias_);  // waist frame
-    const double speed = rate.norm();
-    const Eigen::Matrix3d turned =
-        speed > 0.0 ? Eigen::Matrix3d(last_waist_rotation_ * Eigen::AngleAxisd(speed * dt, rate / speed)) : last_waist_rotation_;
-    result = withYaw(waist_rotation, yawOf(turned));
+    if (bias_time_ >= parameters_.gyro_bias_time) {
+      const Eigen::Vector3d rate = measured - gyro_bias_;
+      const double speed = rate.norm();
+      const Eigen::Matrix3d turned = speed > 0.0 ? Eigen::Matrix3d(last_waist_rotation_ * Eigen::AngleAxisd(speed * dt, rate / speed))
+                                                 : last_waist_rotation_;
+      result = withYaw(waist_rotation, yawOf(turned));
+    }
   }
   heading_tracked_ = true;
   last_waist_rotation_ = result;

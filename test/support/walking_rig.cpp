@@ -2,6 +2,7 @@
 
 #include <chrono>
 #include <cstdlib>
+#include <string>
 
 namespace safe_locomotion::walking_test {
 
@@ -36,6 +37,9 @@ WalkingRig::WalkingRig(scenario::Scenario scene)
   sc::HostParameters hp;
   hp.gravity = config.gravity;
   robot::loadStepEnvelope(kFootstepModel, hp.envelope);
+  // WALKING_TEST_HEADING=kinematic: the heading from the anchor's kinematics alone (no gyro), to compare.
+  if (const char* heading = std::getenv("WALKING_TEST_HEADING"); heading && std::string(heading) == "kinematic")
+    hp.estimator.use_gyro_heading = false;
   host_ = std::make_unique<sc::ControllerHost>(description_, cc, *robot_, hp);
   // The localisation prior: the simulator's soles when the controller starts (odom = world then;
   // only the estimate's drift after).

@@ -148,6 +148,7 @@ class ControllerHost {
   /// The robot's time at the last complete sample [s] (-1 before the first); it goes back on a reset.
   double robotTime() const { return last_time_; }
   const StateEstimate& estimate() const { return estimator_->estimate(); }
+  const StateEstimator& estimator() const { return *estimator_; }
   const WalkingController& controller() const { return *controller_; }
   const HostRobotModel& model() const { return model_; }
   const HostParameters& parameters() const { return parameters_; }

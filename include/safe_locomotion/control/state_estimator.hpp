@@ -33,11 +33,12 @@ struct EstimatorParameters {
   double contact_on{50.0};   ///< a foot becomes loaded above this normal force [N] (hrpsys Stabilizer)
   double contact_off{25.0};  ///< and unloaded below this one [N], < contact_on
   bool use_imu_tilt{true};   ///< waist roll and pitch from the IMU (else from the anchor sole)
-  /// Waist heading from the gyro integrated (its bias learned while the robot stands still), else
-  /// from the anchor's kinematics, which cannot see a loaded sole twisting on the ground.
+  /// Waist heading from the gyro integrated (its bias calibrated while the robot first stands
+  /// still), else from the anchor's kinematics, which cannot see a loaded sole twisting on the ground.
   bool use_gyro_heading{true};
-  double gyro_bias_time{2.0};  ///< the bias is the mean gyro rate over this much standing still [s]
-  double rest_rate{0.02};      ///< standing still: both feet loaded, the waist turning slower than this [rad/s]
+  double gyro_bias_time{2.0};  ///< the bias is the mean gyro rate over the first this much standing still [s]
+  double rest_rate{0.05};      ///< standing still: both feet loaded, the waist turning slower than this [rad/s]
+  double rest_time{0.5};       ///< ... for at least this long [s]
 };
 
 /// Empty when valid, else why not.
@@ -77,7 +78,8 @@ class StateEstimator {
   /// Sole frame in the waist frame from the encoders with the leg's compliance deflection `deflection`
   /// [m] folded in (the foot moves up the sensor's z by it).
   Eigen::Isometry3d soleInWaist(Leg leg, const LegJoints& q, double deflection) const;
-  /// The gyro bias learned so far (IMU frame) [rad/s].
+  /// The gyro bias calibrated so far (in the waist frame) [rad/s]; the heading uses the gyro once
+  /// gyro_bias_time of standing still is in it.
   const Eigen::Vector3d& gyroBias() const { return gyro_bias_; }
   /// Current deflection of the leg compliance and compression of the rubber, by leg [m].
   const std::array<double, 2>& legDeflection() const { return leg_deflection_; }
@@ -109,7 +111,8 @@ class StateEstimator {
   Eigen::Matrix3d last_waist_rotation_{Eigen::Matrix3d::Identity()};
   Eigen::Matrix3d last_kinematic_rotation_{Eigen::Matrix3d::Identity()};
   Eigen::Vector3d gyro_bias_{Eigen::Vector3d::Zero()};
-  double bias_time_{0.0};  ///< standing still averaged into the bias so far, up to gyro_bias_time [s]
+  double bias_time_{0.0};      ///< standing still averaged into the bias so far, up to gyro_bias_time [s]
+  double rest_duration_{0.0};  ///< how long the robot has been standing still [s]
   StateEstimate estimate_;
 };
 
