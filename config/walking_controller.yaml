@@ -35,12 +35,11 @@ gait:
   settle_time: 1.6                  # final hold while the COG settles (the walk ends after it) [s]
   # Timing adaptation: a large step gets more time than step_time (each footstep's own step_time
   # too), so that its swing sole travels at most max_swing_speed and turns at most max_swing_yaw_rate
-  # on average over the swing. 0 switches either off. Tuned on the step envelope's corners (0.30 m
-  # ahead, 0.28 m beside, 20 deg out, 12 steps): at 1.0 s per step they fall after 6 steps, at 1.1 s
-  # they land within 12.4 mm (a driver on the walking rig, COG at 0.66 m); the planner's 20 flat-ground
-  # plans of the goal grid, each walked from a fresh start, fall in 3 goals at 0.75 m/s and 0.8 rad/s,
-  # none at 0.6 and 0.6 (planned_walks_check walks them one after the other: see docs/control.md).
-  max_swing_speed: 0.625            # [m/s]: 1.2 s per 0.30 m stride (0.60 m sole travel): 0.25 m/s
+  # on average over the swing. 0 switches either off. Before the CoP stabiliser and the gyro heading,
+  # the planner's 20 flat-ground plans of the goal grid fell in 3 goals at 0.75 m/s and 0.8 rad/s;
+  # with them, 0.75 m/s walks the planned walks of planned_walks_check (seeds 1-3, every landing
+  # within 14.1 mm) and 10 strides of 0.30 m at 0.255 m/s (walking_bench; see docs/control.md).
+  max_swing_speed: 0.75             # [m/s]: 1.0 s per 0.30 m stride (0.60 m sole travel): 0.30 m/s
   max_swing_yaw_rate: 0.6           # [rad/s]: 1.45 s for a 40 deg zigzag swing (alternating 20 deg turns)
   # Reach: where the soles (a double support's two, a single support's support sole and swing
   # target) are further apart horizontally than reach_drop_start, the COG is lowered by
