@@ -1,7 +1,10 @@
 // Stepping onto a fixed block as high as the step envelope's max_step_up (0.10 m) and off it again
 // (the block built in code on the flat world), with 0.25 m strides onto and off it: no fall, every
 // sole lands within 2 cm and 3 degrees of its footstep, on top of the block when the footstep is
-// there, measured on the simulated sole.
+// there, measured on the simulated sole. Then the step envelope's lateral successors onto and off
+// the block (0.25 m ahead, the longest stride with a height change, at every lateral separation of
+// the successor set), from standing and in the middle of a walk.
+#include "safe_locomotion/planner/footstep_model.hpp"
 #include "walking_rig.hpp"
 
 #include <gtest/gtest.h>
@@ -9,13 +12,15 @@
 #include <algorithm>
 #include <cmath>
 #include <iostream>
+#include <tuple>
+#include <vector>
 
 namespace safe_locomotion::walking_test {
 namespace {
 
 constexpr double kBlockHeight = 0.10;  // [m]
 
-scenario::Scenario blockScenario() {
+scenario::Scenario blockScenario(double centre_x = 0.45) {
   scenario::Scenario scene = scenario::loadScenario("config/worlds/flat.yaml");
   scenario::Material block = scene.materials.at("floor");
   block.name = "block";
@@ -27,7 +32,7 @@ scenario::Scenario blockScenario() {
   // x from 0.33 to 0.57 m: the soles on it (x 0.45 +- 0.11) keep 1 cm from both edges, the soles
   // before and after it (x 0.2 and 0.7) 2 cm.
   box.size = Eigen::Vector3d(0.24, 0.8, kBlockHeight);
-  box.pose.translation() = Eigen::Vector3d(0.45, 0.0, kBlockHeight / 2);
+  box.pose.translation() = Eigen::Vector3d(centre_x, 0.0, kBlockHeight / 2);
   box.material = "block";
   box.fixed = true;
   scene.objects.push_back(box);
@@ -67,6 +72,50 @@ TEST(WalkingBlock, StepsOntoABlockAndOffIt) {
   EXPECT_FALSE(rig.sim().fallen());
   std::cout << "worst sole error over " << results.size() << " steps: " << worst * 1000 << " mm\n";
 }
+
+// (lateral separation [m], from standing): the left foot steps onto the block 0.25 m ahead of the
+// right with that separation, the right joins it beside, the left steps off 0.25 m ahead with the
+// same separation, the right joins it. From standing the first of them is the walk's first step;
+// mid-walk a 0.25 m step of the right foot comes before (the block 0.25 m further).
+class BlockSuccessors : public ::testing::TestWithParam<std::tuple<double, bool>> {};
+
+TEST_P(BlockSuccessors, LandOnAndOffTheBlockWithin2cm) {
+  const auto [lateral, from_standing] = GetParam();
+  const planner::FootstepModel model = planner::loadFootstepModel("config/chidori_footsteps.yaml");
+  const double stride = model.limits.max_stride_with_height;
+  ASSERT_GE(lateral, model.limits.min_lateral);
+  ASSERT_LE(lateral, model.limits.max_lateral);
+  const double approach = from_standing ? 0.0 : stride;
+  // The soles on the block (at approach + stride +- 0.11) keep 1 cm from its edges.
+  WalkingRig rig(blockScenario(approach + stride));
+  ASSERT_TRUE(rig.standUp()) << "did not settle to standing";
+  std::vector<sc::Footstep> steps;
+  double right_y = -0.1;
+  if (!from_standing) steps.push_back({sc::Leg::kRight, sole(approach, right_y)});
+  const double on = approach + stride, off = on + stride;
+  const double left_on = right_y + lateral, right_on = left_on - model.nominal_separation;
+  const double left_off = right_on + lateral, right_off = left_off - model.nominal_separation;
+  steps.push_back({sc::Leg::kLeft, sole(on, left_on, kBlockHeight)});
+  steps.push_back({sc::Leg::kRight, sole(on, right_on, kBlockHeight)});
+  steps.push_back({sc::Leg::kLeft, sole(off, left_off)});
+  steps.push_back({sc::Leg::kRight, sole(off, right_off)});
+  const Eigen::Isometry3d odom_from_map = rig.odomFromMap();
+  for (sc::Footstep& step : steps) step.sole = odom_from_map * step.sole;
+  ASSERT_TRUE(rig.walk(steps)) << rig.lastOutcome().status.message << " at t=" << rig.sim().time();
+  ASSERT_EQ(rig.landings().size(), steps.size());
+  double worst = 0.0;
+  for (const Landing& l : rig.landings()) {
+    worst = std::max(worst, l.relativeError());
+    EXPECT_LT(l.relativeError(), 0.02) << "step " << l.index << ": landed " << l.truth.translation().transpose()
+                                       << " planned " << l.planned.translation().transpose();
+  }
+  EXPECT_FALSE(rig.sim().fallen());
+  std::cout << (from_standing ? "from standing" : "mid-walk") << ", lateral " << lateral << " m: worst landing "
+            << worst * 1000 << " mm\n";
+}
+
+INSTANTIATE_TEST_SUITE_P(LateralSuccessors, BlockSuccessors,
+                         ::testing::Combine(::testing::Values(0.16, 0.20, 0.24, 0.28), ::testing::Bool()));
 
 }  // namespace
 }  // namespace safe_locomotion::walking_test
