@@ -55,6 +55,17 @@ void FootstepGraph::setTerrain(const terrain::TerrainMap* map, const terrain::Sa
     footprints_ = std::make_unique<terrain::SoleFootprintTable>(model_.sole, resolution_, parameters_.heading_count);
     evaluator_ = std::make_unique<terrain::SoleEvaluator>(*footprints_, parameters_.support);
     successors_ = std::make_unique<LatticeSuccessors>(model_, resolution_, parameters_.heading_count);
+    // The grown sole's corridor: axis points up to half its length minus half its width from the
+    // centre (one more cell for their rounding), each widened by half its width.
+    if (parameters_.obstacle_margin > 0.0) {
+      const double length = model_.sole.length + 2.0 * parameters_.obstacle_margin;
+      const double width = model_.sole.width + 2.0 * parameters_.obstacle_margin;
+      const int reach = static_cast<int>(std::ceil(0.5 * std::max(0.0, length - width) / resolution_)) + 1 +
+                        static_cast<int>(std::ceil(0.5 * width / resolution_));
+      margin_cells_ = std::max(0, reach - footprints_->radiusCells());
+    } else {
+      margin_cells_ = 0;
+    }
   }
   map_ = map;
   evaluator_->setMap(map);

@@ -86,7 +86,7 @@ bool DijkstraHeuristic::buildLevels(FootstepGraph& graph, const StopCheck& stop)
       float bound = graph.evaluator().costLowerBound(fine, p.min_supported_fraction);
       if (bound > c_max) continue;
       const std::size_t lattice_cell = static_cast<std::size_t>(iy / lm_) * lsize_x_ + ix / lm_;
-      if (graph.evaluator().headingInvariant(fine)) {
+      if (graph.headingInvariant(ix, iy)) {
         // Flat and of one label: every heading is usable at exactly that bound, no sole query.
         cell_all_groups_[lattice_cell] = 1;
       } else {
@@ -319,7 +319,7 @@ float DijkstraHeuristic::landingHeight(FootstepGraph& graph, std::size_t cell, i
   const int ix = static_cast<int>(cell % static_cast<std::size_t>(lsize_x_));
   const int iy = static_cast<int>(cell / static_cast<std::size_t>(lsize_x_));
   const std::size_t fine = graph.map()->index(ix, iy);
-  if (graph.evaluator().headingInvariant(fine)) {  // exactly flat under any sole there: its height
+  if (graph.headingInvariant(ix, iy)) {  // exactly flat under any sole there: its height
     *usable = true;
     return graph.map()->height()[fine];
   }

@@ -160,3 +160,28 @@ TEST(SwingClearance, AFootholdKeepsItsMarginFromAHigherSurface) {
   bad.obstacle_margin = -0.01;
   EXPECT_FALSE(validate(bad).empty());
 }
+
+TEST(SwingClearance, AHeadingInvariantCellIsTheSameFootholdAtEveryHeading) {
+  // The heuristic lands on such cells without sole queries: near the wall the sole's window may be
+  // flat while the margin's grown sole already reaches the wall at some headings.
+  WallWorld w(0.10, 1.0);
+  for (const double margin : {0.0, 0.02, 0.04}) {
+    PlannerParameters p = patient();
+    p.obstacle_margin = margin;
+    FootstepGraph graph(w.model, p);
+    graph.setTerrain(&w.map, w.costs);
+    int invariant = 0, mismatches = 0;
+    for (int iy = 0; iy < w.map.sizeY(); iy += 3) {
+      for (int ix = 0; ix < w.map.sizeX(); ++ix) {
+        if (!graph.headingInvariant(ix, iy)) continue;
+        ++invariant;
+        for (int h = 0; h < p.heading_count; ++h) {
+          const Foothold& f = graph.foothold(ix, iy, h);
+          mismatches += !f.valid() || f.safety_cost != graph.foothold(ix, iy, 0).safety_cost;
+        }
+      }
+    }
+    EXPECT_GT(invariant, 1000) << "margin " << margin;  // the open floor
+    EXPECT_EQ(mismatches, 0) << "margin " << margin;
+  }
+}

@@ -105,6 +105,21 @@ class FootstepGraph {
     const std::uint32_t slot = cache_index_[key];
     return slot == kNotCached ? evaluate(ix, iy, heading) : cache_[slot];
   }
+  /// True when a sole centred on cell (ix, iy) is the same foothold at every heading: the evaluator's
+  /// window is flat there and so is every window within the obstacle margin's reach (the grown sole
+  /// sees farther than the sole, so a flat window alone may still be obstructed at some headings).
+  bool headingInvariant(int ix, int iy) const {
+    if (ix < margin_cells_ || iy < margin_cells_ || ix >= map_->sizeX() - margin_cells_ ||
+        iy >= map_->sizeY() - margin_cells_) {
+      return false;
+    }
+    for (int dy = -margin_cells_; dy <= margin_cells_; ++dy) {
+      for (int dx = -margin_cells_; dx <= margin_cells_; ++dx) {
+        if (!evaluator_->headingInvariant(map_->index(ix + dx, iy + dy))) return false;
+      }
+    }
+    return true;
+  }
   /// The foothold under a continuous pose (snapped to the nearest lattice pose); kOffMap outside.
   Foothold footholdAt(const FootPose2D& pose);
 
@@ -189,6 +204,8 @@ class FootstepGraph {
   /// The sole grown by obstacle_margin on every side: what must not be higher than a foothold.
   terrain::SwingCorridor margin_{terrain::SoleShape{model_.sole.length + 2.0 * parameters_.obstacle_margin,
                                                     model_.sole.width + 2.0 * parameters_.obstacle_margin}};
+  /// Cells beyond the evaluator's window that the obstacle margin's grown sole can reach (headingInvariant).
+  int margin_cells_{0};
   std::uint64_t cached_version_{0};
   std::map<std::string, double> cached_costs_;
   std::uint64_t stamp_{0};
