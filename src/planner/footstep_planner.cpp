@@ -228,173 +228,195 @@ PlanResult FootstepPlanner::plan(const terrain::TerrainMap& map, const terrain::
     result.best_distance_to_goal = midDistance(request.start_left, request.start_right, request.goal);
     return finish(&result);
   }
-  if (parameters_.heuristic == HeuristicMode::kDijkstra) {
+  const auto build_heuristic = [&] {
     // At most half of the request's time for the coarse-lattice Dijkstra (cut short it stays admissible).
     const bool built = heuristic_work([&] {
       return dijkstra_.build(graph, goal, {request.start_left, request.start_right},
                              0.5 * time_limit - seconds(Clock::now() - start_time), interrupted);
     });
     stats.heuristic_kept = dijkstra_.keptAcrossChange();
-    if (!built || cancelled || past_deadline) {
-      // Nothing to search with yet (or no time left to): cancelled, or out of time.
-      result.status = cancelled ? PlanStatus::kPreempted : PlanStatus::kTimeout;
-      result.partial = !cancelled;
-      result.message = cancelled ? "planning was cancelled" : "time limit reached while building the heuristic";
-      result.best_distance_to_goal = midDistance(request.start_left, request.start_right, request.goal);
-      return finish(&result);
-    }
-  }
-
-  nodes_.clear();
-  open_.clear();
-  node_index_.clear();
-  const auto heap_less = [](const OpenEntry& a, const OpenEntry& b) { return a.f > b.f || (a.f == b.f && a.g < b.g); };
-  // A heuristic kept across a change may lie below the new cost-to-go: weighted, so that A* does
-  // not expand every plan that was optimal before (the bound reported with it).
-  const bool stale = parameters_.heuristic == HeuristicMode::kDijkstra && dijkstra_.stale();
-  const double epsilon = stale ? std::max(parameters_.heuristic_weight, parameters_.stale_heuristic_weight)
-                               : parameters_.heuristic_weight;
-  if (parameters_.heuristic == HeuristicMode::kDijkstra) stats.suboptimality_bound = epsilon;
-  start_feet_[0] = request.start_left;
-  start_feet_[1] = request.start_right;
-  const FootPose2D* start_feet = start_feet_;
-  for (Leg leg : {Leg::kLeft, Leg::kRight}) {
-    Node root;
-    graph.snap(start_feet[static_cast<std::size_t>(leg)], leg, &root.state);
-    root.z = graph.footholdAt(start_feet[static_cast<std::size_t>(leg)]).z;
-    root.root = true;
-    root.parent = static_cast<std::uint32_t>(nodes_.size());
-    bool inserted;
-    node_index_.findOrInsert(root.state.key(), static_cast<std::uint32_t>(nodes_.size()), &inserted);
-    nodes_.push_back(root);
-    open_.push_back({0.0, 0.0f, root.parent});
-    std::push_heap(open_.begin(), open_.end(), heap_less);
-  }
+    return built && !cancelled && !past_deadline;
+  };
+  const auto heuristic_failed = [&] {
+    // Nothing to search with yet (or no time left to): cancelled, or out of time.
+    result.status = cancelled ? PlanStatus::kPreempted : PlanStatus::kTimeout;
+    result.partial = !cancelled;
+    result.message = cancelled ? "planning was cancelled" : "time limit reached while building the heuristic";
+    result.best_distance_to_goal = midDistance(request.start_left, request.start_right, request.goal);
+    return finish(&result);
+  };
+  if (parameters_.heuristic == HeuristicMode::kDijkstra && !build_heuristic()) return heuristic_failed();
 
   std::uint32_t goal_node = 0;
   bool found = false, timed_out = false, expansion_limit = false, depth_limited = false;
   std::uint32_t best = 0;
   double best_distance = kInf;
-  while (!open_.empty()) {
-    std::pop_heap(open_.begin(), open_.end(), heap_less);
-    const OpenEntry entry = open_.back();
-    open_.pop_back();
-    Node& top = nodes_[entry.node];
-    if (top.closed || entry.g > static_cast<float>(top.g)) continue;  // stale entry
-    if (!top.h_exact) {
-      // Its h was the lattice search's frontier bound when it was queued: extend that search past
-      // this f if needed, then expand the node only if its exact h keeps it first (else it goes
-      // back with that h).
-      if (!dijkstra_.latticeSettled(top.state)) {
-        heuristic_work([&] {
-          dijkstra_.extendTo(graph, static_cast<float>(entry.f), 0.5 * time_limit - seconds(Clock::now() - start_time),
-                             interrupted);
-          return true;
-        });
-        if (cancelled) break;
+  const auto heap_less = [](const OpenEntry& a, const OpenEntry& b) { return a.f > b.f || (a.f == b.f && a.g < b.g); };
+  const FootPose2D* start_feet = start_feet_;
+  // A search on a kept heuristic that outgrows stale_expansion_budget starts again on a rebuilt one
+  // (the old values lie far below the new cost-to-go: a rise on the plan's own footholds).
+  bool restart = false;
+  do {
+    restart = false;
+    nodes_.clear();
+    open_.clear();
+    node_index_.clear();
+    // A heuristic kept across a change may lie below the new cost-to-go: weighted, so that A* does
+    // not expand every plan that was optimal before (the bound reported with it).
+    const bool stale = parameters_.heuristic == HeuristicMode::kDijkstra && dijkstra_.stale();
+    const double epsilon = stale ? std::max(parameters_.heuristic_weight, parameters_.stale_heuristic_weight)
+                                 : parameters_.heuristic_weight;
+    if (parameters_.heuristic == HeuristicMode::kDijkstra) stats.suboptimality_bound = epsilon;
+    const std::uint32_t stale_budget =
+        stale && parameters_.stale_expansion_budget > 0 ? stats.expansions + parameters_.stale_expansion_budget : 0;
+    start_feet_[0] = request.start_left;
+    start_feet_[1] = request.start_right;
+    for (Leg leg : {Leg::kLeft, Leg::kRight}) {
+      Node root;
+      graph.snap(start_feet[static_cast<std::size_t>(leg)], leg, &root.state);
+      root.z = graph.footholdAt(start_feet[static_cast<std::size_t>(leg)]).z;
+      root.root = true;
+      root.parent = static_cast<std::uint32_t>(nodes_.size());
+      bool inserted;
+      node_index_.findOrInsert(root.state.key(), static_cast<std::uint32_t>(nodes_.size()), &inserted);
+      nodes_.push_back(root);
+      open_.push_back({0.0, 0.0f, root.parent});
+      std::push_heap(open_.begin(), open_.end(), heap_less);
+    }
+
+    found = timed_out = expansion_limit = depth_limited = false;
+    best = 0;
+    best_distance = kInf;
+    while (!open_.empty()) {
+      std::pop_heap(open_.begin(), open_.end(), heap_less);
+      const OpenEntry entry = open_.back();
+      open_.pop_back();
+      Node& top = nodes_[entry.node];
+      if (top.closed || entry.g > static_cast<float>(top.g)) continue;  // stale entry
+      if (!top.h_exact) {
+        // Its h was the lattice search's frontier bound when it was queued: extend that search past
+        // this f if needed, then expand the node only if its exact h keeps it first (else it goes
+        // back with that h).
+        if (!dijkstra_.latticeSettled(top.state)) {
+          heuristic_work([&] {
+            dijkstra_.extendTo(graph, static_cast<float>(entry.f), 0.5 * time_limit - seconds(Clock::now() - start_time),
+                               interrupted);
+            return true;
+          });
+          if (cancelled) break;
+        }
+        bool exact = false;
+        const double h = heuristic(top, poseOf(top), poseOf(nodes_[top.parent]), goal, &exact);
+        top.h_exact = exact;
+        if (h > top.h + 1e-6) {
+          top.h = static_cast<float>(h);
+          open_.push_back({top.g + epsilon * h, static_cast<float>(top.g), entry.node});
+          std::push_heap(open_.begin(), open_.end(), heap_less);
+          continue;
+        }
       }
-      bool exact = false;
-      const double h = heuristic(top, poseOf(top), poseOf(nodes_[top.parent]), goal, &exact);
-      top.h_exact = exact;
-      if (h > top.h + 1e-6) {
-        top.h = static_cast<float>(h);
-        open_.push_back({top.g + epsilon * h, static_cast<float>(top.g), entry.node});
-        std::push_heap(open_.begin(), open_.end(), heap_less);
-        continue;
-      }
-    }
-    if (top.goal) {
-      found = true;
-      goal_node = entry.node;
-      break;
-    }
-    top.closed = true;
-    const Node n = top;  // nodes_ may grow below
-    const std::uint32_t index = entry.node;
-    ++stats.expansions;
-    const FootPose2D pose = poseOf(n);
-    const FootPose2D other = n.root ? start_feet[static_cast<std::size_t>(otherLeg(n.state.leg))] : poseOf(nodes_[n.parent]);
-    // The swing foot of every successor starts where `other` stands (the roots are nodes 0 and 1).
-    const float other_z = n.root ? nodes_[static_cast<std::size_t>(otherLeg(n.state.leg))].z : nodes_[n.parent].z;
-    if (!n.root) {
-      const double d = midDistance(pose, other, request.goal);
-      if (d < best_distance || (d == best_distance && n.g < nodes_[best].g)) {
-        best_distance = d;
-        best = index;
-      }
-    }
-    if (stats.expansions >= max_expansions) {
-      expansion_limit = true;
-      break;
-    }
-    // The clock on every expansion but the roots' (a few ns against the ~150 successors of one; with
-    // the lattice heuristic a whole plan may take only a dozen expansions).
-    if (!n.root) {
-      progress_now.expansions = stats.expansions;
-      progress_now.best_distance_to_goal = std::isinf(best_distance) ? 0.0 : best_distance;
-      if (interrupted()) {
-        timed_out = past_deadline && !cancelled;
+      if (top.goal) {
+        found = true;
+        goal_node = entry.node;
         break;
       }
-    }
-    if (n.depth >= max_steps) {
-      depth_limited = true;
-      continue;
-    }
-    const auto relax = [&](const LatticeState& state, std::uint64_t key, float z, double cost, bool is_goal) {
-      ++stats.generated;
-      const double g = n.g + cost;
-      // A node already reached at least as cheaply needs neither h nor the swing check.
-      if (const std::uint32_t* known = node_index_.find(key); known != nullptr && g >= nodes_[*known].g - 1e-9) return;
-      if (!graph.swingClear(other, other_z, graph.pose(state), z)) return;  // the swing cannot clear the terrain
-      double h = 0.0;
-      bool exact = true;
-      if (!is_goal) {
-        Node probe;
-        probe.state = state;
-        h = heuristic(probe, graph.pose(state), pose, goal, &exact);
-        if (std::isinf(h)) return;  // no goal reachable from there: never stored
+      top.closed = true;
+      const Node n = top;  // nodes_ may grow below
+      const std::uint32_t index = entry.node;
+      ++stats.expansions;
+      const FootPose2D pose = poseOf(n);
+      const FootPose2D other = n.root ? start_feet[static_cast<std::size_t>(otherLeg(n.state.leg))] : poseOf(nodes_[n.parent]);
+      // The swing foot of every successor starts where `other` stands (the roots are nodes 0 and 1).
+      const float other_z = n.root ? nodes_[static_cast<std::size_t>(otherLeg(n.state.leg))].z : nodes_[n.parent].z;
+      if (!n.root) {
+        const double d = midDistance(pose, other, request.goal);
+        if (d < best_distance || (d == best_distance && n.g < nodes_[best].g)) {
+          best_distance = d;
+          best = index;
+        }
       }
-      bool inserted;
-      const std::uint32_t slot = *node_index_.findOrInsert(key, static_cast<std::uint32_t>(nodes_.size()), &inserted);
-      if (inserted) {
-        Node m;
-        m.state = state;
-        m.z = z;
-        m.goal = is_goal;
-        nodes_.push_back(m);
-      } else if (g >= nodes_[slot].g - 1e-9) {
-        return;
-      } else if (nodes_[slot].closed) {
-        nodes_[slot].closed = false;
-        ++stats.reopened;
+      if (stats.expansions >= max_expansions) {
+        expansion_limit = true;
+        break;
       }
-      Node& m = nodes_[slot];
-      m.g = g;
-      m.parent = index;
-      m.depth = static_cast<std::uint16_t>(n.depth + 1);
-      m.h = static_cast<float>(h);
-      m.h_exact = exact;
-      open_.push_back({g + epsilon * m.h, static_cast<float>(g), slot});
-      std::push_heap(open_.begin(), open_.end(), heap_less);
-    };
-    LatticeState closing;
-    double closing_cost;
-    if (graph.closingStep(goal, pose, n.state.leg, n.z, &closing, &closing_cost)) {
-      // One goal node per closing leg, so that its state is always the leg it closes with.
-      relax(closing, kGoalKey - static_cast<std::uint64_t>(closing.leg),
-            graph.foothold(closing.ix, closing.iy, closing.heading).z, closing_cost, true);
+      if (stats.expansions == stale_budget) {
+        restart = true;
+        break;
+      }
+      // The clock on every expansion but the roots' (a few ns against the ~150 successors of one; with
+      // the lattice heuristic a whole plan may take only a dozen expansions).
+      if (!n.root) {
+        progress_now.expansions = stats.expansions;
+        progress_now.best_distance_to_goal = std::isinf(best_distance) ? 0.0 : best_distance;
+        if (interrupted()) {
+          timed_out = past_deadline && !cancelled;
+          break;
+        }
+      }
+      if (n.depth >= max_steps) {
+        depth_limited = true;
+        continue;
+      }
+      const auto relax = [&](const LatticeState& state, std::uint64_t key, float z, double cost, bool is_goal) {
+        ++stats.generated;
+        const double g = n.g + cost;
+        // A node already reached at least as cheaply needs neither h nor the swing check.
+        if (const std::uint32_t* known = node_index_.find(key); known != nullptr && g >= nodes_[*known].g - 1e-9) return;
+        if (!graph.swingClear(other, other_z, graph.pose(state), z)) return;  // the swing cannot clear the terrain
+        double h = 0.0;
+        bool exact = true;
+        if (!is_goal) {
+          Node probe;
+          probe.state = state;
+          h = heuristic(probe, graph.pose(state), pose, goal, &exact);
+          if (std::isinf(h)) return;  // no goal reachable from there: never stored
+        }
+        bool inserted;
+        const std::uint32_t slot = *node_index_.findOrInsert(key, static_cast<std::uint32_t>(nodes_.size()), &inserted);
+        if (inserted) {
+          Node m;
+          m.state = state;
+          m.z = z;
+          m.goal = is_goal;
+          nodes_.push_back(m);
+        } else if (g >= nodes_[slot].g - 1e-9) {
+          return;
+        } else if (nodes_[slot].closed) {
+          nodes_[slot].closed = false;
+          ++stats.reopened;
+        }
+        Node& m = nodes_[slot];
+        m.g = g;
+        m.parent = index;
+        m.depth = static_cast<std::uint16_t>(n.depth + 1);
+        m.h = static_cast<float>(h);
+        m.h_exact = exact;
+        open_.push_back({g + epsilon * m.h, static_cast<float>(g), slot});
+        std::push_heap(open_.begin(), open_.end(), heap_less);
+      };
+      LatticeState closing;
+      double closing_cost;
+      if (graph.closingStep(goal, pose, n.state.leg, n.z, &closing, &closing_cost)) {
+        // One goal node per closing leg, so that its state is always the leg it closes with.
+        relax(closing, kGoalKey - static_cast<std::uint64_t>(closing.leg),
+              graph.foothold(closing.ix, closing.iy, closing.heading).z, closing_cost, true);
+      }
+      const auto visit = [&](const LatticeState& state, const Foothold& f, double cost) {
+        relax(state, state.key(), f.z, cost, false);
+      };
+      if (n.root) {
+        graph.forEachStartSuccessor(pose, n.state.leg, n.z, visit);
+      } else {
+        graph.forEachSuccessor(n.state, n.z, visit);
+      }
     }
-    const auto visit = [&](const LatticeState& state, const Foothold& f, double cost) {
-      relax(state, state.key(), f.z, cost, false);
-    };
-    if (n.root) {
-      graph.forEachStartSuccessor(pose, n.state.leg, n.z, visit);
-    } else {
-      graph.forEachSuccessor(n.state, n.z, visit);
-    }
-  }
 
+    if (restart) {
+      dijkstra_.forget();
+      stats.heuristic_rebuilt = true;
+      if (!build_heuristic()) return heuristic_failed();
+    }
+  } while (restart);
   if (parameters_.heuristic == HeuristicMode::kDijkstra) {
     stats.lattice_settled = static_cast<std::uint32_t>(dijkstra_.latticeSettledCount());
   }

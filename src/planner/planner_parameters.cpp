@@ -83,6 +83,7 @@ PlannerParameters parsePlannerParameters(const std::string& yaml_text, const std
   }
   read("heuristic_weight", &p.heuristic_weight);
   read("stale_heuristic_weight", &p.stale_heuristic_weight);
+  read("stale_expansion_budget", &p.stale_expansion_budget);
   read("max_safety_cost", &p.max_safety_cost);
   read("heuristic_resolution", &p.heuristic_resolution);
   read("lattice_resolution", &p.lattice_resolution);

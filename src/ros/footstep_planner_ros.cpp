@@ -185,6 +185,8 @@ bool FootstepPlannerRos::loadPlannerParams(planner::PlannerParameters* p) {
   int max_steps = static_cast<int>(d.max_steps);
   param("max_expansions", max_expansions, static_cast<int>(d.max_expansions));
   param("max_steps", max_steps, static_cast<int>(d.max_steps));
+  int stale_budget = static_cast<int>(d.stale_expansion_budget);
+  param("stale_expansion_budget", stale_budget, static_cast<int>(d.stale_expansion_budget));
   if (!param_error_.empty()) {
     ROS_ERROR_NAMED(kName, "invalid parameter: %s", param_error_.c_str());
     return false;
@@ -199,6 +201,11 @@ bool FootstepPlannerRos::loadPlannerParams(planner::PlannerParameters* p) {
   }
   p->max_expansions = static_cast<std::uint32_t>(max_expansions);
   p->max_steps = static_cast<std::uint32_t>(max_steps);
+  if (stale_budget < 0) {
+    ROS_ERROR_NAMED(kName, "invalid parameter: ~stale_expansion_budget must be >= 0");
+    return false;
+  }
+  p->stale_expansion_budget = static_cast<std::uint32_t>(stale_budget);
   const std::string error = planner::validate(*p);
   if (!error.empty()) {
     ROS_ERROR_NAMED(kName, "invalid planner parameters: %s", error.c_str());

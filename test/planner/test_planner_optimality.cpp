@@ -415,3 +415,45 @@ TEST(PlannerOptimality, AChangeWithinAStrideOfAHeightStepRebuilds) {
   ASSERT_EQ(reference.status, PlanStatus::kOk);
   EXPECT_NEAR(r.statistics.path_cost, reference.statistics.path_cost, 1e-6);
 }
+
+TEST(PlannerOptimality, AKeptHeuristicThatOutgrowsItsBudgetIsRebuiltAndThePlanIsOptimal) {
+  // Fig. 6: the metal frame the plan stands on turns dear. The kept heuristic still bounds the new
+  // cost-to-go, but far below it; past stale_expansion_budget the planner rebuilds it and searches
+  // again (bound 1), without the budget it keeps searching on the stale values (bound 1.05).
+  const FootstepModel model = chidori();
+  const scenario::Scenario scene = planner_scenes::fig6();
+  const terrain::TerrainMap map = terrain::rasterizeScenario(scene, terrain::RasterOptions{0.02, 0.2});
+  const terrain::SafetyCostTable costs = planner_scenes::fig6Costs();
+  terrain::SafetyCostTable dearer = costs;
+  dearer.set("metal_frame", 4.0);
+  const PlanRequest request = requestFor(scene, model);
+  PlannerParameters p;
+  p.time_limit = 30.0;
+  p.max_expansions = 2000000;
+  FootstepPlanner fresh(model, p);
+  const PlanResult reference = fresh.plan(map, dearer, request);
+  ASSERT_EQ(reference.status, PlanStatus::kOk);
+  for (const std::uint32_t budget : {0u, 20u}) {
+    PlannerParameters q = p;
+    q.stale_expansion_budget = budget;
+    FootstepPlanner planner(model, q);
+    const PlanResult first = planner.plan(map, costs, request);
+    ASSERT_EQ(first.status, PlanStatus::kOk);
+    ASSERT_GE(countMaterial(first.full_plan, "metal_frame"), 1);
+    const PlanResult r = planner.plan(map, dearer, request);
+    const std::string name = "budget " + std::to_string(budget);
+    ASSERT_EQ(r.status, PlanStatus::kOk) << name << ": " << describe(r);
+    const bool rebuilt = budget > 0;
+    EXPECT_EQ(r.statistics.heuristic_rebuilt, rebuilt) << name;
+    EXPECT_EQ(r.statistics.heuristic_kept, !rebuilt) << name;
+    EXPECT_DOUBLE_EQ(r.statistics.suboptimality_bound, rebuilt ? 1.0 : q.stale_heuristic_weight) << name;
+    if (rebuilt) {
+      EXPECT_GT(r.statistics.expansions, budget) << name;  // both searches counted
+    }
+    EXPECT_GE(r.statistics.path_cost, reference.statistics.path_cost - 1e-6) << name;
+    EXPECT_LE(r.statistics.path_cost, r.statistics.suboptimality_bound * reference.statistics.path_cost + 1e-6) << name;
+    expectValidPlan(r, request, model, q, map, dearer, name);
+    const PlanStatistics& s = r.statistics;
+    EXPECT_NEAR(s.time_terrain + s.time_safety + s.time_heuristic + s.time_search, s.time_total, 1e-6) << name;
+  }
+}

@@ -70,6 +70,9 @@ struct PlanStatistics {
   double path_cost{0.0};              ///< g of the goal (or best) node, Eq. 9 [-]
   double suboptimality_bound{1.0};    ///< cost <= bound * optimal; infinity when no bound is known
   bool heuristic_kept{false};         ///< the heuristic's bounds survived a terrain change (nothing became cheaper)
+  /// the search on a kept heuristic outgrew stale_expansion_budget and started again on a rebuilt
+  /// one (expansions, generated and the times count both searches)
+  bool heuristic_rebuilt{false};
   std::string heuristic;              ///< heuristic mode
   double time_total{0.0};             ///< [s]
   double time_terrain{0.0};           ///< sole geometry queries [s]

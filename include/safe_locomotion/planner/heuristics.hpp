@@ -131,6 +131,12 @@ class DijkstraHeuristic {
 
   /// Number of coarse lattice nodes of the last build (cells x heading groups x legs).
   std::size_t latticeNodeCount() const { return lattice_to_go_.size(); }
+  /// Drops every value: the next build() starts from scratch (the graph's foothold cache stays).
+  void forget() {
+    levels_graph_ = nullptr;
+    have_goal_ = false;
+    kept_ = stale_ = false;
+  }
   /// True when the last build() reused the cost-to-go of the previous one (same terrain and goal).
   bool reused() const { return reused_; }
   /// True when the last build() kept the previous bounds across a terrain change (a new map version

@@ -30,6 +30,10 @@ struct PlannerParameters {
   /// may then lie below the new cost-to-go, and with epsilon 1 A* expands every plan that was
   /// optimal before; cost <= epsilon * optimal, in [1, 2]
   double stale_heuristic_weight{1.05};
+  /// Expansions a search on a kept heuristic may take before the planner rebuilds the heuristic on
+  /// the current terrain and searches again (a rise on the plan's own footholds leaves the kept
+  /// values far below the new cost-to-go); 0 never rebuilds
+  std::uint32_t stale_expansion_budget{5000};
   double max_safety_cost{10.0};        ///< c_max: footholds above it are never used [-]
   double heuristic_resolution{0.1};    ///< cell of the heuristic's Dijkstra grid [m]
   /// dijkstra mode: cell of the backward Dijkstra over the coarse lattice (cell x heading x leg) [m];
