@@ -369,6 +369,7 @@ bool DijkstraHeuristic::runLattice(FootstepGraph& graph, double time_budget, con
   float* const to_go = lattice_to_go_.data();  // not reloaded after every push
   const float* const from_start = cell_start_.data();
   const float* const turn_start = turn_start_.data();
+  const float* const landing = cell_landing_.data();
   const int width = lsize_x_, height = lsize_y_;
   std::size_t pops = 0;
   while (!heap_.empty()) {
@@ -414,6 +415,9 @@ bool DijkstraHeuristic::runLattice(FootstepGraph& graph, double time_budget, con
       const std::size_t from = static_cast<std::size_t>(static_cast<std::int64_t>(node) + step.node_delta);
       if (through < to_go[from]) {
         const std::size_t from_cell = static_cast<std::size_t>(static_cast<std::int64_t>(c) - step.dy * width - step.dx);
+        // No sole can stand there: the forward search never asks for its value (the start feet's
+        // nodes excepted: settling one of them sets the stop).
+        if (std::isinf(landing[from_cell]) && from != root_nodes_[0] && from != root_nodes_[1]) continue;
         if (step.stride_limited) {
           // A long stride onto or off something higher or lower is not a step at all (as in the
           // forward search); from a pose where no sole stands the check is left out.
