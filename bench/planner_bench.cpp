@@ -1,9 +1,9 @@
 // Footstep planner benchmark (run a Release build): the paper's Fig. 6 scene with the paper's
 // heuristic (Eq. 10) and ours, each with and without safety cost, an 8 m x 8 m map with mixed
-// footholds, replans after a cost or map change, and jsk_footstep_planner's goal grid (flat ground
-// and the Fig. 6 scene). Headline figures are cold plans (a fresh planner: what a first plan on a
-// new map, cost table or goal costs); warm replans have their own keys. Prints medians,
-// expansions and ratios; the last line is key=value pairs.
+// footholds, replans after a cost or map change, Fig. 9 cold and through its ascertainments, and
+// jsk_footstep_planner's goal grid (flat ground and the Fig. 6 scene). Headline figures are cold
+// plans (a fresh planner: what a first plan on a new map, cost table or goal costs); warm replans
+// have their own keys. Prints medians, expansions and ratios; the last line is key=value pairs.
 #include "planner_scenes.hpp"
 
 #include "safe_locomotion/planner/footstep_planner.hpp"
@@ -343,6 +343,53 @@ int main(int argc, char** argv) {
     std::printf("config/worlds/fig6.yaml not planned: %s\n", e.what());
   }
 
+  // Fig. 9 (config/worlds/fig9.yaml, Table IV's costs known) cold; then the paper's sequence on one
+  // planner: both crossings unknown (cost 0), the sponge's cost known, then the metal frame's (each
+  // a rise: the heuristic is kept until its search outgrows stale_expansion_budget).
+  Measured m_fig9;
+  double fig9_sponge_ms = -1.0, fig9_metal_ms = -1.0;
+  PlanResult fig9_sponge, fig9_metal;
+  try {
+    const scenario::Scenario scene = scenario::loadScenario("config/worlds/fig9.yaml");
+    const terrain::TerrainMap map = terrain::rasterizeScenario(scene);
+    terrain::SafetyCostTable unknown;
+    for (const auto& material : scene.materials) {
+      if (material.first != "sponge" && material.first != "metal_frame") unknown.set(material.first, 0.0);
+    }
+    terrain::SafetyCostTable known = unknown;
+    known.set("sponge", 8.59);
+    known.set("metal_frame", 2.35);
+    const PlanRequest request = requestFor(scene, model);
+    m_fig9 = run(model, ours, map, known, request, cold, std::max(3, repetitions / 3));
+    print("fig9.yaml dijkstra heuristic, costs known", m_fig9);
+    std::vector<double> sponge_ms, metal_ms;
+    for (int i = 0; i < cold; ++i) {
+      FootstepPlanner planner(model, ours);
+      terrain::SafetyCostTable costs = unknown;
+      planner.plan(map, costs, request);
+      costs.set("sponge", 8.59);
+      Clock::time_point t = Clock::now();
+      fig9_sponge = planner.plan(map, costs, request);
+      sponge_ms.push_back(msSince(t));
+      costs.set("metal_frame", 2.35);
+      t = Clock::now();
+      fig9_metal = planner.plan(map, costs, request);
+      metal_ms.push_back(msSince(t));
+    }
+    fig9_sponge_ms = median(sponge_ms);
+    fig9_metal_ms = median(metal_ms);
+    std::printf("fig9 replan after the sponge's cost: %s, %.1f ms, %u expansions, cost %.2f, heuristic %s; after the "
+                "metal frame's: %s, %.1f ms, %u expansions, cost %.2f, heuristic %s\n",
+                statusName(fig9_sponge.status), fig9_sponge_ms, fig9_sponge.statistics.expansions,
+                fig9_sponge.statistics.path_cost,
+                fig9_sponge.statistics.heuristic_rebuilt ? "rebuilt" : (fig9_sponge.statistics.heuristic_kept ? "kept" : "new"),
+                statusName(fig9_metal.status), fig9_metal_ms, fig9_metal.statistics.expansions,
+                fig9_metal.statistics.path_cost,
+                fig9_metal.statistics.heuristic_rebuilt ? "rebuilt" : (fig9_metal.statistics.heuristic_kept ? "kept" : "new"));
+  } catch (const std::exception& e) {
+    std::printf("config/worlds/fig9.yaml not planned: %s\n", e.what());
+  }
+
   // jsk_footstep_planner's goal grid, cold, 10 s per plan: on flat ground (no safety cost there),
   // and on the Fig. 6 scene with safety cost, its floor widened to hold the grid (the pit band and
   // both footholds where they are; goals in the pit are refused, not planned).
@@ -399,7 +446,9 @@ int main(int argc, char** argv) {
               "jsk_grid_cold_max_ms=%.1f jsk_grid_timeouts=%d jsk_grid_errors=%d jsk_grid_median_steps=%.0f "
               "fig6_grid_cold_median_ms=%.1f fig6_grid_cold_p90_ms=%.1f fig6_grid_timeouts=%d fig6_grid_errors=%d "
               "grid_limit_violations=%d grid_cost_mismatches=%d grid_heading_off=%d grid_worst_bound=%.3f at_goal_cold_ms=%.3f "
-              "new_goal_replan_ms=%.1f peak_rss_mb=%.1f\n",
+              "new_goal_replan_ms=%.1f fig9_cold_ms=%.1f fig9_expansions=%u fig9_after_sponge_ms=%.1f "
+              "fig9_after_sponge_expansions=%u fig9_after_metal_ms=%.1f fig9_after_metal_expansions=%u "
+              "fig9_after_metal_cost=%.2f fig9_cost=%.2f peak_rss_mb=%.1f\n",
               m_safety.median_ms, m_nosafety.median_ms, ratio, m_safety.warm_ms, m_nosafety.warm_ms, m_paper.median_ms,
               m_paper_off.median_ms, m_step.median_ms, m_safety.last.full_plan.size(),
               m_safety.last.statistics.expansions, m_safety.median_ms, m_safety.last.statistics.lattice_settled,
@@ -413,6 +462,8 @@ int main(int argc, char** argv) {
               jsk.errors, median(jsk.steps), median(fig6_grid.cold_ms), percentile(fig6_grid.cold_ms, 0.9),
               fig6_grid.timeouts, fig6_grid.errors, jsk.limit_violations + fig6_grid.limit_violations,
               jsk.cost_mismatches + fig6_grid.cost_mismatches, jsk.heading_off + fig6_grid.heading_off,
-              std::max(jsk.worst_bound, fig6_grid.worst_bound), at_goal_ms, new_goal_ms, peakRssMb());
+              std::max(jsk.worst_bound, fig6_grid.worst_bound), at_goal_ms, new_goal_ms, m_fig9.median_ms, m_fig9.last.statistics.expansions, fig9_sponge_ms,
+              fig9_sponge.statistics.expansions, fig9_metal_ms, fig9_metal.statistics.expansions,
+              fig9_metal.statistics.path_cost, m_fig9.last.statistics.path_cost, peakRssMb());
   return 0;
 }
