@@ -20,6 +20,7 @@
 #include "safe_locomotion/terrain/swing_corridor.hpp"
 #include "safe_locomotion/terrain/terrain_map.hpp"
 
+#include <algorithm>
 #include <cstdint>
 #include <map>
 #include <memory>
@@ -106,16 +107,16 @@ class FootstepGraph {
     return slot == kNotCached ? evaluate(ix, iy, heading) : cache_[slot];
   }
   /// True when a sole centred on cell (ix, iy) is the same foothold at every heading: the evaluator's
-  /// window is flat there and so is every window within the obstacle margin's reach (the grown sole
-  /// sees farther than the sole, so a flat window alone may still be obstructed at some headings).
+  /// window is flat there, and no window within the obstacle margin's reach holds anything higher
+  /// (the grown sole sees farther than the sole: a flat window alone may be obstructed at some
+  /// headings; unobserved and off-map cells obstruct nothing).
   bool headingInvariant(int ix, int iy) const {
-    if (ix < margin_cells_ || iy < margin_cells_ || ix >= map_->sizeX() - margin_cells_ ||
-        iy >= map_->sizeY() - margin_cells_) {
-      return false;
-    }
-    for (int dy = -margin_cells_; dy <= margin_cells_; ++dy) {
-      for (int dx = -margin_cells_; dx <= margin_cells_; ++dx) {
-        if (!evaluator_->headingInvariant(map_->index(ix + dx, iy + dy))) return false;
+    const std::size_t centre = map_->index(ix, iy);
+    if (!evaluator_->headingInvariant(centre)) return false;
+    const float top = map_->height()[centre];
+    for (int y = std::max(0, iy - margin_cells_); y <= std::min(map_->sizeY() - 1, iy + margin_cells_); ++y) {
+      for (int x = std::max(0, ix - margin_cells_); x <= std::min(map_->sizeX() - 1, ix + margin_cells_); ++x) {
+        if (evaluator_->windowTop(map_->index(x, y)) > top) return false;  // NaN: nothing observed there
       }
     }
     return true;

@@ -107,6 +107,9 @@ class SoleEvaluator {
     return parameters_.use_flat_index && index < flat_.size() && flat_[index] == 3;
   }
 
+  /// Highest observed cell of the window centred on cell `index` [m]; NaN when none is observed.
+  float windowTop(std::size_t index) const { return window_top_[index]; }
+
   const TerrainMap* map() const { return map_; }
   const SoleFootprintTable& footprints() const { return footprints_; }
   const SupportParameters& parameters() const { return parameters_; }
