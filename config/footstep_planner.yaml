@@ -6,7 +6,7 @@ safety_weight: 1.0          # w_s [-], >= 0; 0 plans on step count only
 heuristic: dijkstra         # dijkstra (admissible: optimal plans) | paper (Eq. 10 literally) | step (Eq. 10 without the safety sum) | none
 heuristic_weight: 1.0       # epsilon >= 1 of weighted A*; the plan costs at most epsilon x optimal (dijkstra mode)
 stale_heuristic_weight: 1.05  # epsilon (at least) while the heuristic is kept across a cost rise or a map change that made nothing cheaper (its values may lie below the new cost-to-go); in [1, 2], 1 keeps plans optimal
-stale_expansion_budget: 5000  # expansions a search on a kept heuristic may take before the heuristic is rebuilt on the current terrain and the search starts again (a rise on the plan's own footholds); 0 = never
+stale_expansion_budget: 5000  # expansions a search on a kept heuristic may take before the heuristic is rebuilt on the current terrain and the search starts again; a rise on the last plan's own footholds past the stale bound rebuilds it at once; 0 = always keep
 max_safety_cost: 10.0       # c_max: footholds whose safety cost exceeds it are never used [-]
 heuristic_resolution: 0.1   # cell of the heuristic's backward Dijkstra grid [m], in [0.02, 1]
 lattice_resolution: 0.02    # cell of the lattice-level backward Dijkstra (exact step bound) [m]; 0 = off, else in [0.02, 1]

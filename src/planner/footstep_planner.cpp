@@ -245,6 +245,14 @@ PlanResult FootstepPlanner::plan(const terrain::TerrainMap& map, const terrain::
     result.best_distance_to_goal = midDistance(request.start_left, request.start_right, request.goal);
     return finish(&result);
   };
+  if (parameters_.heuristic == HeuristicMode::kDijkstra && parameters_.stale_expansion_budget > 0 &&
+      !last_materials_.empty() && costs.entries() != last_costs_ &&
+      planCostRise(last_materials_, last_costs_, costs.entries(), parameters_.support.unknown_cost,
+                   parameters_.safety_weight) > (parameters_.stale_heuristic_weight - 1.0) * last_cost_) {
+    // The last plan's own footholds rose past the stale bound: the kept values would lie far below
+    // the new cost-to-go (Fig. 9 after an ascertainment), so no search on them.
+    dijkstra_.forget();
+  }
   if (parameters_.heuristic == HeuristicMode::kDijkstra && !build_heuristic()) return heuristic_failed();
 
   std::uint32_t goal_node = 0;
@@ -424,6 +432,10 @@ PlanResult FootstepPlanner::plan(const terrain::TerrainMap& map, const terrain::
     buildPlan(goal_node, &result);
     result.status = PlanStatus::kOk;
     stats.path_cost = nodes_[goal_node].g;
+    last_materials_.clear();
+    for (const PlannedFootstep& step : result.full_plan) last_materials_.push_back(step.material);
+    last_costs_ = costs.entries();
+    last_cost_ = stats.path_cost;
     const Node& last = nodes_[goal_node];
     result.best_distance_to_goal = midDistance(poseOf(last), poseOf(nodes_[last.parent]), request.goal);
     std::ostringstream text;

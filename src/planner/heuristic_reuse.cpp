@@ -109,4 +109,17 @@ bool DijkstraHeuristic::boundsStillHold(const FootstepGraph& graph, bool* altere
   return true;
 }
 
+double planCostRise(const std::vector<std::string>& materials, const std::map<std::string, double>& before,
+                    const std::map<std::string, double>& now, double unknown_cost, double safety_weight) {
+  const auto cost = [&](const std::map<std::string, double>& table, const std::string& label) {
+    const auto it = table.find(label);
+    return it == table.end() ? unknown_cost : it->second;
+  };
+  double rise = 0.0;
+  for (const std::string& label : materials) {
+    if (!label.empty()) rise += cost(now, label) - cost(before, label);
+  }
+  return safety_weight * rise;
+}
+
 }  // namespace safe_locomotion::planner

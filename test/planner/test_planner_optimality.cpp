@@ -267,6 +267,7 @@ TEST(PlannerOptimality, BoundsKeptAfterACostRoseAndRebuiltAfterOneFellStayOptima
     p.max_expansions = 5000000;
     p.obstacle_margin = 0.0;
     p.stale_heuristic_weight = stale_weight;
+    p.stale_expansion_budget = 0;  // keep across every rise (the floor's rises the plan's every step)
     FootstepPlanner planner(model, p);
     terrain::SafetyCostTable costs = smallCosts();
     const PlanResult first = planner.plan(map, costs, request);
@@ -416,39 +417,48 @@ TEST(PlannerOptimality, AChangeWithinAStrideOfAHeightStepRebuilds) {
   EXPECT_NEAR(r.statistics.path_cost, reference.statistics.path_cost, 1e-6);
 }
 
-TEST(PlannerOptimality, AKeptHeuristicThatOutgrowsItsBudgetIsRebuiltAndThePlanIsOptimal) {
-  // Fig. 6: the metal frame the plan stands on turns dear. The kept heuristic still bounds the new
-  // cost-to-go, but far below it; past stale_expansion_budget the planner rebuilds it and searches
-  // again (bound 1), without the budget it keeps searching on the stale values (bound 1.05).
+TEST(PlannerOptimality, AKeptHeuristicIsDroppedWhenThePlanRoseOrItsSearchOutgrewTheBudget) {
+  // Fig. 6, whose plan crosses on the metal frame. A rise elsewhere (the sponge) keeps the heuristic
+  // unless its search outgrows stale_expansion_budget (1 here: it must then rebuild and search
+  // again); a rise on the plan's own metal frame past the stale bound rebuilds it at once. With
+  // the budget 0 both keep it (bound 1.05). Every replan costs what a fresh planner finds, within
+  // the reported bound.
   const FootstepModel model = chidori();
   const scenario::Scenario scene = planner_scenes::fig6();
   const terrain::TerrainMap map = terrain::rasterizeScenario(scene, terrain::RasterOptions{0.02, 0.2});
   const terrain::SafetyCostTable costs = planner_scenes::fig6Costs();
-  terrain::SafetyCostTable dearer = costs;
-  dearer.set("metal_frame", 4.0);
   const PlanRequest request = requestFor(scene, model);
   PlannerParameters p;
   p.time_limit = 30.0;
   p.max_expansions = 2000000;
-  FootstepPlanner fresh(model, p);
-  const PlanResult reference = fresh.plan(map, dearer, request);
-  ASSERT_EQ(reference.status, PlanStatus::kOk);
-  for (const std::uint32_t budget : {0u, 20u}) {
+  struct Case {
+    const char* material;
+    double cost;
+    std::uint32_t budget;
+    bool kept;
+    bool rebuilt;
+  };
+  for (const Case c : {Case{"sponge", 9.5, 0, true, false}, Case{"sponge", 9.5, 1, false, true},
+                       Case{"metal_frame", 4.0, 0, true, false}, Case{"metal_frame", 4.0, 5000, false, false}}) {
+    terrain::SafetyCostTable dearer = costs;
+    dearer.set(c.material, c.cost);
+    FootstepPlanner fresh(model, p);
+    const PlanResult reference = fresh.plan(map, dearer, request);
+    ASSERT_EQ(reference.status, PlanStatus::kOk);
     PlannerParameters q = p;
-    q.stale_expansion_budget = budget;
+    q.stale_expansion_budget = c.budget;
     FootstepPlanner planner(model, q);
     const PlanResult first = planner.plan(map, costs, request);
     ASSERT_EQ(first.status, PlanStatus::kOk);
     ASSERT_GE(countMaterial(first.full_plan, "metal_frame"), 1);
     const PlanResult r = planner.plan(map, dearer, request);
-    const std::string name = "budget " + std::to_string(budget);
+    const std::string name = std::string(c.material) + " dearer, budget " + std::to_string(c.budget);
     ASSERT_EQ(r.status, PlanStatus::kOk) << name << ": " << describe(r);
-    const bool rebuilt = budget > 0;
-    EXPECT_EQ(r.statistics.heuristic_rebuilt, rebuilt) << name;
-    EXPECT_EQ(r.statistics.heuristic_kept, !rebuilt) << name;
-    EXPECT_DOUBLE_EQ(r.statistics.suboptimality_bound, rebuilt ? 1.0 : q.stale_heuristic_weight) << name;
-    if (rebuilt) {
-      EXPECT_GT(r.statistics.expansions, budget) << name;  // both searches counted
+    EXPECT_EQ(r.statistics.heuristic_kept, c.kept) << name;
+    EXPECT_EQ(r.statistics.heuristic_rebuilt, c.rebuilt) << name;
+    EXPECT_DOUBLE_EQ(r.statistics.suboptimality_bound, c.kept ? q.stale_heuristic_weight : 1.0) << name;
+    if (c.rebuilt) {
+      EXPECT_GT(r.statistics.expansions, r.full_plan.size()) << name;  // both searches counted
     }
     EXPECT_GE(r.statistics.path_cost, reference.statistics.path_cost - 1e-6) << name;
     EXPECT_LE(r.statistics.path_cost, r.statistics.suboptimality_bound * reference.statistics.path_cost + 1e-6) << name;

@@ -20,7 +20,9 @@
 #include "safe_locomotion/terrain/terrain_map.hpp"
 
 #include <functional>
+#include <map>
 #include <memory>
+#include <string>
 #include <vector>
 
 namespace safe_locomotion::planner {
@@ -89,6 +91,10 @@ class FootstepPlanner {
   std::vector<Node> nodes_;
   std::vector<OpenEntry> open_;
   FootPose2D start_feet_[2];
+  // The last plan that reached its goal, for the decision to keep the heuristic across a cost rise.
+  std::vector<std::string> last_materials_;      ///< label of each landing
+  std::map<std::string, double> last_costs_;     ///< the cost table it was planned with
+  double last_cost_{0.0};                        ///< its cost [-]
 };
 
 }  // namespace safe_locomotion::planner

@@ -260,6 +260,12 @@ class DijkstraHeuristic {
   GoalStance last_goal_;
 };
 
+/// How much the cost of a plan whose footholds stood on `materials` (one label per landing, "" for
+/// none) rises from the cost table `before` to `now`: w_s times the sum of each label's change,
+/// a label absent from a table costing `unknown_cost` [-] (heuristic_reuse.cpp).
+double planCostRise(const std::vector<std::string>& materials, const std::map<std::string, double>& before,
+                    const std::map<std::string, double>& now, double unknown_cost, double safety_weight);
+
 /// Eq. 10: h(N, N_g) = |p - p_g| / l_max + w_s * sum_k^{steps} s_k, with the steps k at l_max spacing
 /// on the straight line from `foot` to `goal_foot` and s_k the safety cost of the cell there
 /// (unobserved or above c_max count as c_max).

@@ -31,8 +31,9 @@ struct PlannerParameters {
   /// optimal before; cost <= epsilon * optimal, in [1, 2]
   double stale_heuristic_weight{1.05};
   /// Expansions a search on a kept heuristic may take before the planner rebuilds the heuristic on
-  /// the current terrain and searches again (a rise on the plan's own footholds leaves the kept
-  /// values far below the new cost-to-go); 0 never rebuilds
+  /// the current terrain and searches again; a cost rise on the last plan's own footholds by more
+  /// than (stale_heuristic_weight - 1) x its cost rebuilds it at once (the kept values would lie
+  /// far below the new cost-to-go); 0 always keeps it
   std::uint32_t stale_expansion_budget{5000};
   double max_safety_cost{10.0};        ///< c_max: footholds above it are never used [-]
   double heuristic_resolution{0.1};    ///< cell of the heuristic's Dijkstra grid [m]
