@@ -1,8 +1,10 @@
 #include "safe_locomotion/planner/footstep_graph.hpp"
 
+#include <algorithm>
 #include <atomic>
 #include <chrono>
 #include <cmath>
+#include <limits>
 #include <stdexcept>
 
 namespace safe_locomotion::planner {
@@ -72,12 +74,43 @@ void FootstepGraph::setTerrain(const terrain::TerrainMap* map, const terrain::Sa
   evaluator_->setCosts(costs);
   corridor_.setMap(map);
   margin_.setMap(map);
+  buildInvariance();
   cache_index_.assign(map->cellCount() * static_cast<std::size_t>(parameters_.heading_count), kNotCached);
   cache_.clear();
   cached_version_ = map->version();
   cached_costs_ = costs.entries();
   static std::atomic<std::uint64_t> stamps{1};
   stamp_ = stamps.fetch_add(1);
+}
+
+void FootstepGraph::buildInvariance() {
+  // The highest window top within margin_cells_ of each cell (along the rows, then the columns;
+  // NaN: nothing observed there, which obstructs nothing).
+  const int nx = map_->sizeX(), ny = map_->sizeY(), r = margin_cells_;
+  const std::size_t cells = map_->cellCount();
+  const float none = -std::numeric_limits<float>::infinity();
+  std::vector<float> rows(cells, none), top(cells, none);
+  for (int y = 0; y < ny; ++y) {
+    for (int x = 0; x < nx; ++x) {
+      float m = none;
+      for (int k = std::max(0, x - r); k <= std::min(nx - 1, x + r); ++k) {
+        const float t = evaluator_->windowTop(map_->index(k, y));
+        if (t > m) m = t;
+      }
+      rows[map_->index(x, y)] = m;
+    }
+  }
+  for (int y = 0; y < ny; ++y) {
+    for (int x = 0; x < nx; ++x) {
+      float m = none;
+      for (int k = std::max(0, y - r); k <= std::min(ny - 1, y + r); ++k) m = std::max(m, rows[map_->index(x, k)]);
+      top[map_->index(x, y)] = m;
+    }
+  }
+  invariant_.assign(cells, 0);
+  for (std::size_t i = 0; i < cells; ++i) {
+    invariant_[i] = evaluator_->headingInvariant(i) && !(top[i] > map_->height()[i]);
+  }
 }
 
 Foothold FootstepGraph::evaluate(int ix, int iy, int heading) {

@@ -110,17 +110,7 @@ class FootstepGraph {
   /// window is flat there, and no window within the obstacle margin's reach holds anything higher
   /// (the grown sole sees farther than the sole: a flat window alone may be obstructed at some
   /// headings; unobserved and off-map cells obstruct nothing).
-  bool headingInvariant(int ix, int iy) const {
-    const std::size_t centre = map_->index(ix, iy);
-    if (!evaluator_->headingInvariant(centre)) return false;
-    const float top = map_->height()[centre];
-    for (int y = std::max(0, iy - margin_cells_); y <= std::min(map_->sizeY() - 1, iy + margin_cells_); ++y) {
-      for (int x = std::max(0, ix - margin_cells_); x <= std::min(map_->sizeX() - 1, ix + margin_cells_); ++x) {
-        if (evaluator_->windowTop(map_->index(x, y)) > top) return false;  // NaN: nothing observed there
-      }
-    }
-    return true;
-  }
+  bool headingInvariant(int ix, int iy) const { return invariant_[map_->index(ix, iy)] != 0; }
   /// The foothold under a continuous pose (snapped to the nearest lattice pose); kOffMap outside.
   Foothold footholdAt(const FootPose2D& pose);
 
@@ -207,6 +197,10 @@ class FootstepGraph {
                                                     model_.sole.width + 2.0 * parameters_.obstacle_margin}};
   /// Cells beyond the evaluator's window that the obstacle margin's grown sole can reach (headingInvariant).
   int margin_cells_{0};
+  /// headingInvariant() per map cell, built with the foothold cache (the lattice search asks it in
+  /// its inner loop).
+  std::vector<std::uint8_t> invariant_;
+  void buildInvariance();
   std::uint64_t cached_version_{0};
   std::map<std::string, double> cached_costs_;
   std::uint64_t stamp_{0};
