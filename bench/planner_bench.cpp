@@ -382,10 +382,12 @@ int main(int argc, char** argv) {
                 "metal frame's: %s, %.1f ms, %u expansions, cost %.2f, heuristic %s\n",
                 statusName(fig9_sponge.status), fig9_sponge_ms, fig9_sponge.statistics.expansions,
                 fig9_sponge.statistics.path_cost,
-                fig9_sponge.statistics.heuristic_rebuilt ? "rebuilt" : (fig9_sponge.statistics.heuristic_kept ? "kept" : "new"),
+                fig9_sponge.statistics.heuristic_rebuilt ? "rebuilt past the budget"
+                                                          : (fig9_sponge.statistics.heuristic_kept ? "kept" : "rebuilt"),
                 statusName(fig9_metal.status), fig9_metal_ms, fig9_metal.statistics.expansions,
                 fig9_metal.statistics.path_cost,
-                fig9_metal.statistics.heuristic_rebuilt ? "rebuilt" : (fig9_metal.statistics.heuristic_kept ? "kept" : "new"));
+                fig9_metal.statistics.heuristic_rebuilt ? "rebuilt past the budget"
+                                                         : (fig9_metal.statistics.heuristic_kept ? "kept" : "rebuilt"));
   } catch (const std::exception& e) {
     std::printf("config/worlds/fig9.yaml not planned: %s\n", e.what());
   }
