@@ -262,7 +262,7 @@ PlanResult FootstepPlanner::plan(const terrain::TerrainMap& map, const terrain::
   const auto heap_less = [](const OpenEntry& a, const OpenEntry& b) { return a.f > b.f || (a.f == b.f && a.g < b.g); };
   const FootPose2D* start_feet = start_feet_;
   // A search on a kept heuristic that outgrows stale_expansion_budget starts again on a rebuilt one
-  // (the old values lie far below the new cost-to-go: a rise on the plan's own footholds).
+  // (the old values lie far below the new cost-to-go somewhere the last plan did not pass).
   bool restart = false;
   do {
     restart = false;
