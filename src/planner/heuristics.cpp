@@ -86,7 +86,7 @@ bool DijkstraHeuristic::buildLevels(FootstepGraph& graph, const StopCheck& stop)
       float bound = graph.evaluator().costLowerBound(fine, p.min_supported_fraction);
       if (bound > c_max) continue;
       const std::size_t lattice_cell = static_cast<std::size_t>(iy / lm_) * lsize_x_ + ix / lm_;
-      if (graph.evaluator().headingInvariant(fine)) {
+      if (graph.headingInvariant(ix, iy)) {
         // Flat and of one label: every heading is usable at exactly that bound, no sole query.
         cell_all_groups_[lattice_cell] = 1;
       } else {
@@ -319,7 +319,7 @@ float DijkstraHeuristic::landingHeight(FootstepGraph& graph, std::size_t cell, i
   const int ix = static_cast<int>(cell % static_cast<std::size_t>(lsize_x_));
   const int iy = static_cast<int>(cell / static_cast<std::size_t>(lsize_x_));
   const std::size_t fine = graph.map()->index(ix, iy);
-  if (graph.evaluator().headingInvariant(fine)) {  // exactly flat under any sole there: its height
+  if (graph.headingInvariant(ix, iy)) {  // exactly flat under any sole there: its height
     *usable = true;
     return graph.map()->height()[fine];
   }
@@ -369,6 +369,7 @@ bool DijkstraHeuristic::runLattice(FootstepGraph& graph, double time_budget, con
   float* const to_go = lattice_to_go_.data();  // not reloaded after every push
   const float* const from_start = cell_start_.data();
   const float* const turn_start = turn_start_.data();
+  const float* const landing = cell_landing_.data();
   const int width = lsize_x_, height = lsize_y_;
   std::size_t pops = 0;
   while (!heap_.empty()) {
@@ -414,6 +415,9 @@ bool DijkstraHeuristic::runLattice(FootstepGraph& graph, double time_budget, con
       const std::size_t from = static_cast<std::size_t>(static_cast<std::int64_t>(node) + step.node_delta);
       if (through < to_go[from]) {
         const std::size_t from_cell = static_cast<std::size_t>(static_cast<std::int64_t>(c) - step.dy * width - step.dx);
+        // No sole can stand there: the forward search never asks for its value (the start feet's
+        // nodes excepted: settling one of them sets the stop).
+        if (std::isinf(landing[from_cell]) && from != root_nodes_[0] && from != root_nodes_[1]) continue;
         if (step.stride_limited) {
           // A long stride onto or off something higher or lower is not a step at all (as in the
           // forward search); from a pose where no sole stands the check is left out.

@@ -267,6 +267,7 @@ TEST(PlannerOptimality, BoundsKeptAfterACostRoseAndRebuiltAfterOneFellStayOptima
     p.max_expansions = 5000000;
     p.obstacle_margin = 0.0;
     p.stale_heuristic_weight = stale_weight;
+    p.stale_expansion_budget = 0;  // keep across every rise (the floor's rises the plan's every step)
     FootstepPlanner planner(model, p);
     terrain::SafetyCostTable costs = smallCosts();
     const PlanResult first = planner.plan(map, costs, request);
@@ -414,4 +415,55 @@ TEST(PlannerOptimality, AChangeWithinAStrideOfAHeightStepRebuilds) {
   ASSERT_EQ(r.status, PlanStatus::kOk) << describe(r);
   ASSERT_EQ(reference.status, PlanStatus::kOk);
   EXPECT_NEAR(r.statistics.path_cost, reference.statistics.path_cost, 1e-6);
+}
+
+TEST(PlannerOptimality, AKeptHeuristicIsDroppedWhenThePlanRoseOrItsSearchOutgrewTheBudget) {
+  // Fig. 6, whose plan crosses on the metal frame. A rise elsewhere (the sponge) keeps the heuristic
+  // unless its search outgrows stale_expansion_budget (1 here: it must then rebuild and search
+  // again); a rise on the plan's own metal frame past the stale bound rebuilds it at once. With
+  // the budget 0 both keep it (bound 1.05). Every replan costs what a fresh planner finds, within
+  // the reported bound.
+  const FootstepModel model = chidori();
+  const scenario::Scenario scene = planner_scenes::fig6();
+  const terrain::TerrainMap map = terrain::rasterizeScenario(scene, terrain::RasterOptions{0.02, 0.2});
+  const terrain::SafetyCostTable costs = planner_scenes::fig6Costs();
+  const PlanRequest request = requestFor(scene, model);
+  PlannerParameters p;
+  p.time_limit = 30.0;
+  p.max_expansions = 2000000;
+  struct Case {
+    const char* material;
+    double cost;
+    std::uint32_t budget;
+    bool kept;
+    bool rebuilt;
+  };
+  for (const Case c : {Case{"sponge", 9.5, 0, true, false}, Case{"sponge", 9.5, 1, false, true},
+                       Case{"metal_frame", 4.0, 0, true, false}, Case{"metal_frame", 4.0, 5000, false, false}}) {
+    terrain::SafetyCostTable dearer = costs;
+    dearer.set(c.material, c.cost);
+    FootstepPlanner fresh(model, p);
+    const PlanResult reference = fresh.plan(map, dearer, request);
+    ASSERT_EQ(reference.status, PlanStatus::kOk);
+    PlannerParameters q = p;
+    q.stale_expansion_budget = c.budget;
+    FootstepPlanner planner(model, q);
+    const PlanResult first = planner.plan(map, costs, request);
+    ASSERT_EQ(first.status, PlanStatus::kOk);
+    ASSERT_GE(countMaterial(first.full_plan, "metal_frame"), 1);
+    const PlanResult r = planner.plan(map, dearer, request);
+    const std::string name = std::string(c.material) + " dearer, budget " + std::to_string(c.budget);
+    ASSERT_EQ(r.status, PlanStatus::kOk) << name << ": " << describe(r);
+    EXPECT_EQ(r.statistics.heuristic_kept, c.kept) << name;
+    EXPECT_EQ(r.statistics.heuristic_rebuilt, c.rebuilt) << name;
+    EXPECT_DOUBLE_EQ(r.statistics.suboptimality_bound, c.kept ? q.stale_heuristic_weight : 1.0) << name;
+    if (c.rebuilt) {
+      EXPECT_GT(r.statistics.expansions, r.full_plan.size()) << name;  // both searches counted
+    }
+    EXPECT_GE(r.statistics.path_cost, reference.statistics.path_cost - 1e-6) << name;
+    EXPECT_LE(r.statistics.path_cost, r.statistics.suboptimality_bound * reference.statistics.path_cost + 1e-6) << name;
+    expectValidPlan(r, request, model, q, map, dearer, name);
+    const PlanStatistics& s = r.statistics;
+    EXPECT_NEAR(s.time_terrain + s.time_safety + s.time_heuristic + s.time_search, s.time_total, 1e-6) << name;
+  }
 }

@@ -20,6 +20,7 @@
 #include "safe_locomotion/terrain/swing_corridor.hpp"
 #include "safe_locomotion/terrain/terrain_map.hpp"
 
+#include <algorithm>
 #include <cstdint>
 #include <map>
 #include <memory>
@@ -105,6 +106,11 @@ class FootstepGraph {
     const std::uint32_t slot = cache_index_[key];
     return slot == kNotCached ? evaluate(ix, iy, heading) : cache_[slot];
   }
+  /// True when a sole centred on cell (ix, iy) is the same foothold at every heading: the evaluator's
+  /// window is flat there, and no window within the obstacle margin's reach holds anything higher
+  /// (the grown sole sees farther than the sole: a flat window alone may be obstructed at some
+  /// headings; unobserved and off-map cells obstruct nothing).
+  bool headingInvariant(int ix, int iy) const { return invariant_[map_->index(ix, iy)] != 0; }
   /// The foothold under a continuous pose (snapped to the nearest lattice pose); kOffMap outside.
   Foothold footholdAt(const FootPose2D& pose);
 
@@ -189,6 +195,12 @@ class FootstepGraph {
   /// The sole grown by obstacle_margin on every side: what must not be higher than a foothold.
   terrain::SwingCorridor margin_{terrain::SoleShape{model_.sole.length + 2.0 * parameters_.obstacle_margin,
                                                     model_.sole.width + 2.0 * parameters_.obstacle_margin}};
+  /// Cells beyond the evaluator's window that the obstacle margin's grown sole can reach (headingInvariant).
+  int margin_cells_{0};
+  /// headingInvariant() per map cell, built with the foothold cache (the lattice search asks it in
+  /// its inner loop).
+  std::vector<std::uint8_t> invariant_;
+  void buildInvariance();
   std::uint64_t cached_version_{0};
   std::map<std::string, double> cached_costs_;
   std::uint64_t stamp_{0};

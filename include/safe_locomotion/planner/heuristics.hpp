@@ -131,6 +131,12 @@ class DijkstraHeuristic {
 
   /// Number of coarse lattice nodes of the last build (cells x heading groups x legs).
   std::size_t latticeNodeCount() const { return lattice_to_go_.size(); }
+  /// Drops every value: the next build() starts from scratch (the graph's foothold cache stays).
+  void forget() {
+    levels_graph_ = nullptr;
+    have_goal_ = false;
+    kept_ = stale_ = false;
+  }
   /// True when the last build() reused the cost-to-go of the previous one (same terrain and goal).
   bool reused() const { return reused_; }
   /// True when the last build() kept the previous bounds across a terrain change (a new map version
@@ -253,6 +259,12 @@ class DijkstraHeuristic {
   bool reused_{false};
   GoalStance last_goal_;
 };
+
+/// How much the cost of a plan whose footholds stood on `materials` (one label per landing, "" for
+/// none) rises from the cost table `before` to `now`: w_s times the sum of each label's change,
+/// a label absent from a table costing `unknown_cost` [-] (heuristic_reuse.cpp).
+double planCostRise(const std::vector<std::string>& materials, const std::map<std::string, double>& before,
+                    const std::map<std::string, double>& now, double unknown_cost, double safety_weight);
 
 /// Eq. 10: h(N, N_g) = |p - p_g| / l_max + w_s * sum_k^{steps} s_k, with the steps k at l_max spacing
 /// on the straight line from `foot` to `goal_foot` and s_k the safety cost of the cell there
