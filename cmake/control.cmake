@@ -40,12 +40,12 @@ install(TARGETS ${PROJECT_NAME}_control
 if(CATKIN_ENABLE_TESTING)
   foreach(name preview_controller gait_generator leg_kinematics stance_mode balance_monitor landing_feedback
                state_estimator reference_force_updater cog_shift zmp_limit stepping_guard force_balancer
-               cop_stabilizer)
+               cop_stabilizer unit_axis_rotation)
     catkin_add_gtest(test_control_${name} test/control/test_${name}.cpp)
     target_link_libraries(test_control_${name} ${PROJECT_NAME}_control)
   endforeach()
   # These read urdf/chidori.urdf or config/walking_controller.yaml, relative to the package root.
-  foreach(name leg_geometry_urdf walking_ik walking_config controller_host ascertainment_motion)
+  foreach(name leg_geometry_urdf walking_ik walking_config controller_host ascertainment_motion body_mass_model)
     catkin_add_gtest(test_control_${name} test/control/test_${name}.cpp WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
     target_link_libraries(test_control_${name} ${PROJECT_NAME}_control)
   endforeach()

@@ -1,5 +1,7 @@
 #include "safe_locomotion/control/body_mass_model.hpp"
 
+#include "safe_locomotion/control/unit_axis_rotation.hpp"
+
 #include <stdexcept>
 
 namespace safe_locomotion::control {
@@ -17,6 +19,8 @@ BodyMassModel BodyMassModel::fromModel(const robot::RobotModel& model, const std
       f.parent = joint.parent_link;
       f.origin = joint.origin;
       f.axis = joint.axis;
+      f.turned = !(joint.origin.linear().array() == Eigen::Matrix3d::Identity().array()).all();
+      f.principal = unitAxisIndex(joint.axis);
       for (int leg = 0; leg < 2; ++leg)
         for (int j = 0; j < kLegJoints; ++j)
           if (legs[leg].joint_names[j] == joint.name && joint.type == robot::JointInfo::Type::kRevolute) {
@@ -29,7 +33,26 @@ BodyMassModel BodyMassModel::fromModel(const robot::RobotModel& model, const std
     result.total_mass_ += f.mass;
     result.frames_.push_back(f);
   }
+  result.precomputeFixedFrames();
   return result;
+}
+
+void BodyMassModel::precomputeFixedFrames() {
+  fixed_pose_.assign(frames_.size(), Eigen::Isometry3d::Identity());
+  fixed_term_.assign(frames_.size(), Eigen::Vector3d::Zero());
+  moving_frames_ = 0;
+  for (std::size_t i = 0; i < frames_.size(); ++i) {
+    Frame& f = frames_[i];
+    if (f.leg >= 0 || (f.parent >= 0 && frames_[static_cast<std::size_t>(f.parent)].slot >= 0)) {
+      f.slot = moving_frames_++;
+      continue;
+    }
+    const Eigen::Isometry3d t =
+        f.parent < 0 ? Eigen::Isometry3d::Identity() : fixed_pose_[static_cast<std::size_t>(f.parent)] * f.origin;
+    fixed_pose_[i] = t;
+    fixed_term_[i] = f.mass * (t * f.com);
+  }
+  if (frames_[static_cast<std::size_t>(waist_)].slot < 0) waist_inverse_ = fixed_pose_[static_cast<std::size_t>(waist_)].inverse();
 }
 
 BodyMassModel BodyMassModel::fromUrdf(const std::string& urdf_path, const std::array<LegGeometry, 2>& legs,
@@ -43,16 +66,42 @@ BodyMassModel BodyMassModel::fromUrdf(const std::string& urdf_path, const std::a
 
 Eigen::Vector3d BodyMassModel::cogInWaist(const std::array<LegJoints, 2>& q) const {
   if (empty()) return Eigen::Vector3d::Zero();
-  std::vector<Eigen::Isometry3d> pose(frames_.size());
+  // The moved frames' poses on the stack (called several times per control tick: no allocation);
+  // the fixed frames' terms are added in the same order as before, so the sum rounds the same.
+  constexpr int kStackFrames = 48;
+  std::array<Eigen::Isometry3d, kStackFrames> stack;
+  std::vector<Eigen::Isometry3d> heap;
+  if (moving_frames_ > kStackFrames) heap.resize(static_cast<std::size_t>(moving_frames_));
+  Eigen::Isometry3d* pose = heap.empty() ? stack.data() : heap.data();
   Eigen::Vector3d weighted = Eigen::Vector3d::Zero();
   for (std::size_t i = 0; i < frames_.size(); ++i) {
     const Frame& f = frames_[i];
-    Eigen::Isometry3d t = f.parent < 0 ? Eigen::Isometry3d::Identity() : pose[f.parent] * f.origin;
-    if (f.leg >= 0) t.rotate(Eigen::AngleAxisd(q[f.leg][f.joint], f.axis));
-    pose[i] = t;
+    if (f.slot < 0) {
+      weighted += fixed_term_[i];
+      continue;
+    }
+    const Frame& parent = frames_[static_cast<std::size_t>(f.parent)];
+    const Eigen::Isometry3d& p = parent.slot < 0 ? fixed_pose_[static_cast<std::size_t>(f.parent)] : pose[parent.slot];
+    Eigen::Isometry3d t;
+    if (f.turned) {
+      t = p * f.origin;
+    } else {  // p * origin with an identity rotation, the same translation expression
+      t.linear() = p.linear();
+      t.translation() = p.linear() * f.origin.translation() + p.translation();
+      t.makeAffine();
+    }
+    if (f.leg >= 0) {
+      if (f.principal >= 0) {
+        rotateAboutUnitAxis(t.linear(), f.principal, q[f.leg][f.joint]);
+      } else {
+        t.rotate(Eigen::AngleAxisd(q[f.leg][f.joint], f.axis));
+      }
+    }
+    pose[f.slot] = t;
     weighted += f.mass * (t * f.com);
   }
-  return pose[waist_].inverse() * (weighted / total_mass_);
+  const int waist_slot = frames_[static_cast<std::size_t>(waist_)].slot;
+  return (waist_slot < 0 ? waist_inverse_ : pose[waist_slot].inverse()) * (weighted / total_mass_);
 }
 
 }  // namespace safe_locomotion::control

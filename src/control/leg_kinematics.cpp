@@ -1,5 +1,7 @@
 #include "safe_locomotion/control/leg_kinematics.hpp"
 
+#include "safe_locomotion/control/unit_axis_rotation.hpp"
+
 #include <Eigen/Cholesky>
 
 #include <algorithm>
@@ -21,6 +23,9 @@ const std::array<Eigen::Vector3d, kLegJoints>& jointAxes() {
       Eigen::Vector3d::UnitY(), Eigen::Vector3d::UnitY(), Eigen::Vector3d::UnitX()};
   return axes;
 }
+
+// The same axes as unit-axis indices (x 0, y 1, z 2).
+constexpr std::array<int, kLegJoints> kJointAxisIndex{2, 0, 1, 1, 1, 0};
 
 // Offsets before each joint; the seventh is the sole offset.
 std::array<Eigen::Vector3d, kLegJoints + 1> offsets(const LegGeometry& g) {
@@ -65,7 +70,7 @@ LegChainPose legChainPose(const LegGeometry& geometry, const LegJoints& q) {
     frame.translate(offset[static_cast<std::size_t>(i)]);
     pose.joint_position[static_cast<std::size_t>(i)] = frame.translation();
     pose.joint_axis[static_cast<std::size_t>(i)] = frame.linear() * jointAxes()[static_cast<std::size_t>(i)];
-    frame.rotate(Eigen::AngleAxisd(q(i), jointAxes()[static_cast<std::size_t>(i)]));
+    rotateAboutUnitAxis(frame.linear(), kJointAxisIndex[static_cast<std::size_t>(i)], q(i));
   }
   frame.translate(offset[kLegJoints]);
   pose.sole = frame;
@@ -164,16 +169,19 @@ IkResult solveLegIk(const LegGeometry& geometry, const Eigen::Isometry3d& sole_i
     }
     if (!improved) break;  // at a least-squares minimum: the closest pose there is
   }
+  // e is the error of q so far: evaluated again only when wrapping changed an angle.
+  const LegJoints unwrapped = q;
   for (int i = 0; i < kLegJoints; ++i) q(i) = wrapAngle(q(i));
 
   result.joints = q;
   result.iterations = iteration;
-  const Vector6d final_error = poseError(sole_in_waist, legForwardKinematics(geometry, q));
+  const Vector6d final_error = q == unwrapped ? e : poseError(sole_in_waist, legForwardKinematics(geometry, q));
   result.position_error = final_error.head<3>().norm();
   result.orientation_error = final_error.tail<3>().norm();
-  std::ostringstream message;
+  // The message stream only on a failure: this runs several times per control tick.
   if (!withinTolerance(final_error, options)) {
     result.status = IkStatus::kUnreachable;
+    std::ostringstream message;
     message << "sole pose out of reach: closest pose misses by " << result.position_error << " m and "
             << result.orientation_error << " rad";
     result.message = message.str();
@@ -183,6 +191,7 @@ IkResult solveLegIk(const LegGeometry& geometry, const Eigen::Isometry3d& sole_i
     if (q(i) < geometry.lower(i) - options.limit_margin || q(i) > geometry.upper(i) + options.limit_margin) {
       result.status = IkStatus::kJointLimit;
       result.limit_joint = i;
+      std::ostringstream message;
       message << geometry.joint_names[static_cast<std::size_t>(i)] << " would be at " << q(i)
               << " rad, outside [" << geometry.lower(i) << ", " << geometry.upper(i) << "] rad";
       result.message = message.str();

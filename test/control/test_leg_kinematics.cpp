@@ -211,6 +211,41 @@ TEST(LegKinematics, WorldFrameConvenienceMatchesTheWaistFrame) {
   EXPECT_LT((world.joints - local.joints).cwiseAbs().maxCoeff(), 1e-9);
 }
 
+// The chain as it was computed before the unit-axis rotations: Eigen's AngleAxis turn at every joint.
+sc::LegChainPose referenceChainPose(const sc::LegGeometry& g, const sc::LegJoints& q) {
+  const std::array<Eigen::Vector3d, 7> offset{g.hip_offset, g.hip_yaw_to_roll, g.hip_roll_to_pitch, g.thigh,
+                                              g.shank,      g.ankle_pitch_to_roll, g.ankle_to_sole};
+  const std::array<Eigen::Vector3d, 6> axis{Eigen::Vector3d::UnitZ(), Eigen::Vector3d::UnitX(), Eigen::Vector3d::UnitY(),
+                                            Eigen::Vector3d::UnitY(), Eigen::Vector3d::UnitY(), Eigen::Vector3d::UnitX()};
+  sc::LegChainPose pose;
+  Eigen::Isometry3d frame = Eigen::Isometry3d::Identity();
+  for (std::size_t i = 0; i < 6; ++i) {
+    frame.translate(offset[i]);
+    pose.joint_position[i] = frame.translation();
+    pose.joint_axis[i] = frame.linear() * axis[i];
+    frame.rotate(Eigen::AngleAxisd(q(static_cast<Eigen::Index>(i)), axis[i]));
+  }
+  frame.translate(offset[6]);
+  pose.sole = frame;
+  return pose;
+}
+
+TEST(LegKinematics, ChainPoseHasTheSameNumbersAsEigensAngleAxisTurns) {
+  const sc::LegGeometry g = sc::defaultLegGeometry(sc::Leg::kRight);
+  std::srand(3);
+  for (int trial = 0; trial < 500; ++trial) {
+    const sc::LegJoints q = 3.1 * sc::LegJoints::Random();  // cos < 0.5 too, where (1 - c) + c rounds
+    const sc::LegChainPose expected = referenceChainPose(g, q);
+    const sc::LegChainPose got = sc::legChainPose(g, q);
+    for (int r = 0; r < 4; ++r)
+      for (int c = 0; c < 4; ++c) ASSERT_EQ(got.sole.matrix()(r, c), expected.sole.matrix()(r, c)) << describe(q);
+    for (std::size_t i = 0; i < 6; ++i) {
+      ASSERT_EQ(got.joint_position[i], expected.joint_position[i]) << describe(q);
+      ASSERT_EQ(got.joint_axis[i], expected.joint_axis[i]) << describe(q);
+    }
+  }
+}
+
 int main(int argc, char** argv) {
   testing::InitGoogleTest(&argc, argv);
   return RUN_ALL_TESTS();

@@ -41,8 +41,19 @@ class BodyMassModel {
     int joint{-1};                                            // index into LegJoints
     double mass{0.0};                                         // [kg]
     Eigen::Vector3d com{Eigen::Vector3d::Zero()};             // in the link frame [m]
+    int slot{-1};  // moved by a leg joint (its own or an ancestor's): index of its per-call pose, else -1
+    bool turned{true};  // origin has a rotation (else its linear part is exactly the identity)
+    int principal{-1};  // axis is exactly unit x, y or z (0, 1, 2): the rotation is a 2 x 2 block
   };
+  /// Poses and mass terms of the frames no leg joint moves, evaluated once with the same arithmetic
+  /// that cogInWaist() used for them on every call (so its results are unchanged, bit for bit).
+  void precomputeFixedFrames();
+
   std::vector<Frame> frames_;  // parents before children
+  std::vector<Eigen::Isometry3d> fixed_pose_;  // per frame; valid where slot < 0
+  std::vector<Eigen::Vector3d> fixed_term_;    // mass * COM in the root frame; valid where slot < 0
+  Eigen::Isometry3d waist_inverse_{Eigen::Isometry3d::Identity()};  // valid when the waist is fixed
+  int moving_frames_{0};
   int waist_{0};
   double total_mass_{0.0};
 };
