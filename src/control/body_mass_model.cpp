@@ -2,6 +2,8 @@
 
 #include "safe_locomotion/control/unit_axis_rotation.hpp"
 
+#include <atomic>
+#include <cstring>
 #include <stdexcept>
 
 namespace safe_locomotion::control {
@@ -34,6 +36,8 @@ BodyMassModel BodyMassModel::fromModel(const robot::RobotModel& model, const std
     result.frames_.push_back(f);
   }
   result.precomputeFixedFrames();
+  static std::atomic<std::uint64_t> next_id{1};
+  result.id_ = next_id++;
   return result;
 }
 
@@ -66,6 +70,27 @@ BodyMassModel BodyMassModel::fromUrdf(const std::string& urdf_path, const std::a
 
 Eigen::Vector3d BodyMassModel::cogInWaist(const std::array<LegJoints, 2>& q) const {
   if (empty()) return Eigen::Vector3d::Zero();
+  // Per thread, so concurrent callers share nothing; the joints compared bit for bit (the formula
+  // gives the same bits for the same bits).
+  struct Answer {
+    std::uint64_t model{0};
+    std::array<LegJoints, 2> q;
+    Eigen::Vector3d cog;
+  };
+  thread_local std::array<Answer, 2> answers;
+  thread_local std::size_t oldest = 0;
+  for (const Answer& a : answers)
+    if (a.model == id_ && std::memcmp(a.q.data(), q.data(), sizeof(q)) == 0)
+      return a.cog;
+  Answer& a = answers[oldest];
+  oldest = 1 - oldest;
+  a.model = id_;
+  a.q = q;
+  a.cog = computeCogInWaist(q);
+  return a.cog;
+}
+
+Eigen::Vector3d BodyMassModel::computeCogInWaist(const std::array<LegJoints, 2>& q) const {
   // The moved frames' poses on the stack (called several times per control tick: no allocation);
   // the fixed frames' terms are added in the same order as before, so the sum rounds the same.
   constexpr int kStackFrames = 48;

@@ -20,6 +20,7 @@
 #include <cstring>
 #include <filesystem>
 #include <system_error>
+#include <type_traits>
 
 namespace safe_locomotion {
 namespace {
@@ -150,21 +151,30 @@ bool ChidoriSimRos::loadParams() {
 }
 
 void ChidoriSimRos::advertise() {
+  // The sensor topics' subscriber counts are asked again only when one connects or disconnects
+  // (the callbacks run in this thread's spinOnce); asking each topic by name every state tick cost
+  // about 1 % of the stepping thread.
+  const ros::SubscriberStatusCallback changed = [this](const ros::SingleSubscriberPublisher&) {
+    listeners_changed_ = true;
+  };
+  const auto sensor = [&](const auto& message, const std::string& topic, std::uint32_t queue) {
+    return nh_.advertise<std::decay_t<decltype(message)>>(topic, queue, changed, changed);
+  };
   clock_pub_ = nh_.advertise<rosgraph_msgs::Clock>("/clock", 10);
   joint_state_pub_ = nh_.advertise<sensor_msgs::JointState>("joint_states", 10);
-  imu_pub_ = nh_.advertise<sensor_msgs::Imu>("imu", 10);
+  imu_pub_ = sensor(sensor_msgs::Imu(), "imu", 10);
   fallen_pub_ = private_nh_.advertise<std_msgs::Bool>("fallen", 1, true);
   body_contact_pub_ = nh_.advertise<BodyContactArray>("body_contacts", 10);
   for (const sim::ForceSensorConfig& fs : sim_->config().robot.force_sensors) {
-    wrench_pubs_.push_back(nh_.advertise<geometry_msgs::WrenchStamped>(fs.name, 10));
+    wrench_pubs_.push_back(sensor(geometry_msgs::WrenchStamped(), fs.name, 10));
   }
   for (const sim::CameraConfig& c : sim_->config().robot.cameras) {
     CameraPublishers p;
-    p.rgb = nh_.advertise<sensor_msgs::Image>(c.name + "/rgb/image_raw", 2);
-    p.rgb_info = nh_.advertise<sensor_msgs::CameraInfo>(c.name + "/rgb/camera_info", 2);
-    p.depth = nh_.advertise<sensor_msgs::Image>(c.name + "/depth/image_raw", 2);
-    p.depth_info = nh_.advertise<sensor_msgs::CameraInfo>(c.name + "/depth/camera_info", 2);
-    p.label = nh_.advertise<sensor_msgs::Image>(c.name + "/labels/image_raw", 2);
+    p.rgb = sensor(sensor_msgs::Image(), c.name + "/rgb/image_raw", 2);
+    p.rgb_info = sensor(sensor_msgs::CameraInfo(), c.name + "/rgb/camera_info", 2);
+    p.depth = sensor(sensor_msgs::Image(), c.name + "/depth/image_raw", 2);
+    p.depth_info = sensor(sensor_msgs::CameraInfo(), c.name + "/depth/camera_info", 2);
+    p.label = sensor(sensor_msgs::Image(), c.name + "/labels/image_raw", 2);
     camera_pubs_.push_back(p);
   }
   published_frames_.assign(sim_->cameraCount(), 0);
@@ -211,8 +221,10 @@ void ChidoriSimRos::run() {
 
 void ChidoriSimRos::stepOnce() {
   // Render only the cameras someone listens to (camera_info alone keeps a camera on too), and build
-  // the 1 kHz sensor messages only for topics with subscribers: asked at the state rate, not per step.
-  if (sim_->stepCount() % state_every_ == 0) {
+  // the 1 kHz sensor messages only for topics with subscribers: asked when a subscriber came or went
+  // (and once a simulated second besides, should a status callback ever be missed).
+  if (listeners_changed_ || sim_->stepCount() % (100 * state_every_) == 0) {
+    listeners_changed_ = false;
     for (std::size_t c = 0; c < camera_pubs_.size(); ++c) {
       const CameraPublishers& p = camera_pubs_[c];
       sim_->setCameraActive(c, p.rgb.getNumSubscribers() + p.depth.getNumSubscribers() + p.label.getNumSubscribers() +

@@ -6,6 +6,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <random>
 
 namespace sc = safe_locomotion::control;
@@ -84,6 +85,28 @@ TEST(BodyMassModel, AnotherReferenceLinkMovesTheResult) {
   const Eigen::Vector3d straight = mass.cogInWaist(bent);
   bent[0](3) = 1.0;  // the knee: the COG seen from the shank turns with it
   EXPECT_GT((mass.cogInWaist(bent) - straight).norm(), 0.05);
+}
+
+TEST(BodyMassModel, RememberedAnswersBelongToTheirModelAndJoints) {
+  // Two models and a copy asked in turns, with repeated and changed joints: each answer is the
+  // formula's for that model and those joints.
+  Fixture f;
+  const std::string shank = "l_shank_link";
+  const sc::BodyMassModel waist = sc::BodyMassModel::fromModel(f.model, f.legs);
+  const sc::BodyMassModel other = sc::BodyMassModel::fromModel(f.model, f.legs, shank);
+  const sc::BodyMassModel copy = waist;
+  std::mt19937 rng(13);
+  std::array<sc::LegJoints, 2> q = randomJoints(rng);
+  for (int trial = 0; trial < 50; ++trial) {
+    if (trial % 3 == 0) q = randomJoints(rng);
+    if (trial % 5 == 0) q[1](2) = std::nextafter(q[1](2), 10.0);  // one ulp: a different question
+    const Eigen::Vector3d in_waist = referenceCog(f.model, f.legs, q);
+    const Eigen::Vector3d in_shank = referenceCog(f.model, f.legs, q, shank);
+    ASSERT_EQ(waist.cogInWaist(q), in_waist) << trial;
+    ASSERT_EQ(other.cogInWaist(q), in_shank) << trial;
+    ASSERT_EQ(copy.cogInWaist(q), in_waist) << trial;
+    ASSERT_EQ(other.cogInWaist(q), in_shank) << trial;
+  }
 }
 
 TEST(BodyMassModel, EmptyAndTotalMass) {

@@ -6,6 +6,7 @@
 #include <Eigen/Geometry>
 
 #include <array>
+#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -25,7 +26,8 @@ class BodyMassModel {
   static BodyMassModel fromUrdf(const std::string& urdf_path, const std::array<LegGeometry, 2>& legs,
                                 const std::string& waist_link = "waist");
 
-  /// Centre of gravity in the waist frame for leg joints `q` (by index(Leg)) [m].
+  /// Centre of gravity in the waist frame for leg joints `q` (by index(Leg)) [m]. Remembers its last
+  /// two answers per thread: the controller asks again for the joints it asked for last tick.
   Eigen::Vector3d cogInWaist(const std::array<LegJoints, 2>& q) const;
   /// Sum of the link masses [kg].
   double totalMass() const { return total_mass_; }
@@ -48,12 +50,15 @@ class BodyMassModel {
   /// Poses and mass terms of the frames no leg joint moves, evaluated once with the same arithmetic
   /// that cogInWaist() used for them on every call (so its results are unchanged, bit for bit).
   void precomputeFixedFrames();
+  /// The formula itself, without the remembered answers.
+  Eigen::Vector3d computeCogInWaist(const std::array<LegJoints, 2>& q) const;
 
   std::vector<Frame> frames_;  // parents before children
   std::vector<Eigen::Isometry3d> fixed_pose_;  // per frame; valid where slot < 0
   std::vector<Eigen::Vector3d> fixed_term_;    // mass * COM in the root frame; valid where slot < 0
   Eigen::Isometry3d waist_inverse_{Eigen::Isometry3d::Identity()};  // valid when the waist is fixed
   int moving_frames_{0};
+  std::uint64_t id_{0};  // one per fromModel() (copies share it, and their numbers): the answers' key
   int waist_{0};
   double total_mass_{0.0};
 };

@@ -78,6 +78,7 @@ class ChidoriSimRos {
   std::vector<double> published_wrench_time_;  ///< stamp of each F/T sensor's last message [s]
   std::vector<bool> wrench_listened_;          ///< per F/T topic: it had subscribers at the last state tick
   bool imu_listened_{false};
+  bool listeners_changed_{true};  ///< a sensor topic gained or lost a subscriber: ask the counts again
   bool contacts_published_{false};             ///< the last body_contacts message had contacts
   std::uint64_t published_onsets_{0};          ///< Simulator::bodyContactOnsets() at the last message
   std::vector<ros::Publisher> wrench_pubs_;
