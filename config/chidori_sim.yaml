@@ -65,13 +65,12 @@ cameras:
                                 # +-1-3 mm at 1 m)
     depth_max_incidence: 1.3963 # no depth where the ray meets the surface more obliquely than this (80 deg; the
                                 # projected pattern smears beyond recognition); 0 = off [rad]
-    depth_baseline: 0.0         # structured-light projector this far along +x of the optical frame (a Kinect v1's
+    depth_baseline: 0.075       # structured-light projector this far along +x of the optical frame (a Kinect v1's
                                 # 7.5 cm, Khoshelham & Elberink 2012; the Astra is built alike): no depth in its
-                                # shadow beside a nearer edge; 0 = off [m]. Off by default until perception
-                                # copes: with 0.075 and depth_edge_jump 0.05 the perceived Fig. 9 terrain left
-                                # the planner no first step from the start stance (pipeline_plan.test)
-    depth_edge_jump: 0.0        # no depth on both pixels of a jump beyond this fraction of the nearer depth (an
-                                # object's outline); 0 = off [-]; 0.05 models it (see depth_baseline)
+                                # shadow beside a nearer edge; 0 = off [m]
+    depth_edge_jump: 0.05       # no depth on both pixels of a jump beyond this fraction of the nearer depth (an
+                                # object's outline, where the correlation window straddles two depths; the 5 % is
+                                # assumed); 0 = off [-]
     rgb_noise: 0.02             # colour noise std [0, 1]
   camera_front:
     width: 320
@@ -82,6 +81,6 @@ cameras:
     max_range: 8.0
     depth_noise: 0.0015
     depth_max_incidence: 1.3963
-    depth_baseline: 0.0
-    depth_edge_jump: 0.0
+    depth_baseline: 0.075
+    depth_edge_jump: 0.05
     rgb_noise: 0.02

@@ -18,7 +18,7 @@ min_z: -0.2                     # voxels below are not terrain [m]
 max_z: 1.0                      # voxels above are not terrain [m]
 publish_rate: 2.0               # terrain cloud publications per second [Hz]
 tf_timeout: 0.2                 # wait for the camera's pose at a cloud's stamp [s]
-max_gap: 0.14                   # unobserved runs of a row or column up to this long between observed cells are filled (shadows of low footholds, skipped far rows) [m], in [0, 1]; 0 = off
+max_gap: 0.2                    # unobserved runs of a row or column up to this long between observed cells are filled (shadows of low footholds with the outline pixels an RGBD camera loses at their far edge, skipped far rows) [m], in [0, 1]; 0 = off
 max_gap_step: 0.1               # ... when their two ends differ by at most this in height [m]
 min_label_confidence: 0.5       # a cell whose label has a smaller share of its voxel's votes is published without a material [0, 1]
 # The ground under a loaded sole is support the cameras cannot see (the robot's body hides it): each

@@ -102,7 +102,7 @@ bool SemanticMappingRos::loadParams() {
   private_nh_.param("publish_rate", publish_rate_, 2.0);
   private_nh_.param("tf_timeout", tf_timeout_, 0.2);
   private_nh_.param("min_label_confidence", min_label_confidence_, 0.5);
-  private_nh_.param("max_gap", max_gap_, 0.14);
+  private_nh_.param("max_gap", max_gap_, 0.2);
   private_nh_.param("max_gap_step", max_gap_step_, 0.1);
   private_nh_.param("stance_sole_frames", sole_frames_, std::vector<std::string>{"l_sole", "r_sole"});
   private_nh_.param("stance_wrench_topics", wrench_topics_, std::vector<std::string>{"lfsensor", "rfsensor"});

@@ -102,7 +102,7 @@ struct Fig9Perceived : ::testing::Test {
   static terrain::TerrainMap* terrainOf(const mapping_test::FirstLook& look) {
     auto* map = new terrain::TerrainMap(truth->geometry());
     const std::size_t cells = look.map->extractTerrain(*map, -0.1, 0.6);
-    const std::size_t filled = mapping::fillShortGaps(*map, 7, 0.1);
+    const std::size_t filled = mapping::fillShortGaps(*map, 10, 0.1);  // max_gap 0.2 m, max_gap_step 0.1 m
     std::printf("perceived terrain: %zu of %zu cells observed, %zu short gaps filled\n", cells, map->cellCount(),
                 filled);
     return map;

@@ -58,10 +58,11 @@ struct CameraConfig {
   double depth_max_incidence{1.3963};
   /// Structured light: the projector sits this far along +x of the optical frame; depth is missing
   /// where the projector cannot see the surface (the shadow beside a nearer edge) (0: never) [m].
-  double depth_baseline{0.0};
+  /// A Kinect v1's 7.5 cm (the Astra is built alike).
+  double depth_baseline{0.075};
   /// Depth is missing on both pixels of a jump larger than this fraction of the nearer depth (an
-  /// object's outline; 0: never) [-].
-  double depth_edge_jump{0.0};
+  /// object's outline; 0: never) [-]. 5 %: assumed.
+  double depth_edge_jump{0.05};
   double rgb_noise{0.02};          ///< colour noise standard deviation [0, 1]
 };
 

@@ -50,7 +50,7 @@ class SemanticMappingRos {
   terrain::GridGeometry region_;
   double min_z_{-0.2}, max_z_{1.0}, publish_rate_{2.0}, tf_timeout_{0.2};
   double min_label_confidence_{0.5};
-  double max_gap_{0.14}, max_gap_step_{0.1};
+  double max_gap_{0.2}, max_gap_step_{0.1};
   std::vector<std::string> sole_frames_, wrench_topics_;
   std::vector<double> sole_size_{0.22, 0.13};
   double stance_force_{50.0};
