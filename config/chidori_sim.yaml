@@ -39,11 +39,10 @@ force_noise: 0.15               # F/T force noise, standard deviation per axis [
                                 # Fz range 900 N) calls unloaded jumps beyond 0.05 % of full scale abnormal: 0.45 N
                                 # as a bound on the noise's peaks, a third of it as its standard deviation
 torque_noise: 0.0033            # F/T torque noise, standard deviation per axis [N m] (a third of 0.05 % of 20 N m)
-force_bias: 0.0                 # standard deviation of each F/T sensor's constant force offset per axis, per run
-                                # (what is left of the offset calibration) [N]; 0.5 N with torque_bias 0.02 N m
-                                # leaves the swing foot 13-19 mm off its start after an aborted press (the
-                                # ascertainment safety test allows 10 mm): a robustness setting, off by default
-torque_bias: 0.0                # the same for the torques [N m]
+force_bias: 0.5                 # standard deviation of each F/T sensor's constant force offset per axis, per run
+                                # (what is left of the offset calibration; assumed: about the 0.45 N unloaded-noise
+                                # bound above) [N]; drawn from a stream of its own (the run's other noise unchanged)
+torque_bias: 0.02               # the same for the torques [N m] (0.1 % of the 20 N m range, assumed)
 force_dropout_sensor: ""        # fault injection: this F/T sensor (lfsensor, rfsensor; "" = none) stops streaming
 force_dropout_start: 0.0        # ... from this simulated time [s]
 force_dropout_duration: 0.0     # ... for this long (its reading holds and the driver publishes nothing) [s]

@@ -16,9 +16,12 @@ void addGaussian(double sigma, std::mt19937_64& rng, Eigen::Vector3d& v) {
 SensorBiases drawSensorBiases(const SimConfig& config, std::size_t force_sensors, std::mt19937_64& rng) {
   SensorBiases b;
   b.wrenches.resize(force_sensors);
+  // The F/T offsets from a stream of their own (from the seed): switching them on leaves every other
+  // noise of the run as it was, so a run with them differs from one without by the offsets alone.
+  std::mt19937_64 ft_rng(static_cast<std::uint64_t>(config.seed) * 0x9E3779B97F4A7C15ull + 0x46542f4f6666ull);
   for (robot::Wrench& w : b.wrenches) {
-    addGaussian(config.force_bias, rng, w.force);
-    addGaussian(config.torque_bias, rng, w.torque);
+    addGaussian(config.force_bias, ft_rng, w.force);
+    addGaussian(config.torque_bias, ft_rng, w.torque);
   }
   addGaussian(config.gyro_bias, rng, b.gyro);
   addGaussian(config.accel_bias, rng, b.accel);

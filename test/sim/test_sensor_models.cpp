@@ -14,7 +14,7 @@
 namespace safe_locomotion::sim {
 namespace {
 
-// The shipped sensor model, with the F/T biases (off by default) switched on.
+// The shipped sensor model (its F/T biases on, as by default).
 SimConfig noisyConfig(std::uint32_t seed) {
   SimConfig c;
   c.cameras_enabled = false;
@@ -101,6 +101,29 @@ TEST(SensorModels, BiasIsConstantWithinARunAndDrawnFromTheSeed) {
   // Another seed draws another bias: apart by far more than the means' own noise (0.45 N / sqrt(1000)).
   EXPECT_GT((first.force_mean - other.force_mean).norm(), 0.1);
   EXPECT_GT((first.gyro_mean - other.gyro_mean).norm(), 1e-4);
+}
+
+TEST(SensorModels, ForceSensorBiasesLeaveTheOtherNoiseAsItWas) {
+  // The F/T offsets come from a stream of their own: with and without them, the same seed gives the
+  // same IMU readings and the same F/T noise, the readings apart by one constant offset per sensor.
+  const RobotModel model = RobotModel::fromFile(test::kUrdfPath);
+  SimConfig without = noisyConfig(3);
+  without.force_bias = without.torque_bias = 0.0;
+  Simulator biased(model, noisyConfig(3), test::flatScenario());
+  Simulator unbiased(model, without, test::flatScenario());
+  Eigen::Vector3d offset = Eigen::Vector3d::Zero();
+  for (int i = 0; i < 500; ++i) {
+    biased.step();
+    unbiased.step();
+    const RobotState& b = biased.state();
+    const RobotState& u = unbiased.state();
+    ASSERT_EQ(b.imu.angular_velocity, u.imu.angular_velocity) << "step " << i;
+    ASSERT_EQ(b.imu.linear_acceleration, u.imu.linear_acceleration) << "step " << i;
+    const Eigen::Vector3d d = b.wrenches[1].force - u.wrenches[1].force;
+    if (i == 0) offset = d;
+    ASSERT_LT((d - offset).norm(), 1e-9) << "step " << i << ": the F/T noise differs";
+  }
+  EXPECT_GT(offset.norm(), 0.05) << "a 0.5 N offset per axis was drawn";
 }
 
 TEST(SensorModels, WeightOnTheSensorsWithNoiseAndBias) {

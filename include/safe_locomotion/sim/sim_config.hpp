@@ -61,11 +61,11 @@ struct SimConfig {
   /// (0.45 N itself made the Fig. 6 planned walk fall, seed 1).
   double force_noise{0.15};
   double torque_noise{0.0033};         ///< F/T torque noise per axis [N m] (a third of 0.05 % of its 20 N m)
-  /// Std of each sensor's constant force offset per axis, per run [N]; 0 by default: an offset of
-  /// 0.5 N with 0.02 N m (torque_bias) leaves the swing foot 13-19 mm off its start after an
-  /// aborted press (AscertainmentSafety, limit 10 mm), so it is a robustness setting, not the default.
-  double force_bias{0.0};
-  double torque_bias{0.0};             ///< std of each sensor's constant torque offset per axis, per run [N m]
+  /// Std of each sensor's constant force offset per axis, per run [N]: what is left of the offset
+  /// calibration (assumed: about the Axia80's 0.45 N unloaded-noise bound). Drawn from a stream of
+  /// its own, so switching it leaves the run's other noise as it was.
+  double force_bias{0.5};
+  double torque_bias{0.02};            ///< std of each sensor's constant torque offset per axis, per run [N m]
   /// Fault injection: this F/T sensor (a force_sensors name; "" = none) stops streaming during
   /// [force_dropout_start, force_dropout_start + force_dropout_duration): its reading and stamp hold.
   std::string force_dropout_sensor;
