@@ -39,11 +39,10 @@ force_noise: 0.15               # F/T force noise, standard deviation per axis [
                                 # Fz range 900 N) calls unloaded jumps beyond 0.05 % of full scale abnormal: 0.45 N
                                 # as a bound on the noise's peaks, a third of it as its standard deviation
 torque_noise: 0.0033            # F/T torque noise, standard deviation per axis [N m] (a third of 0.05 % of 20 N m)
-force_bias: 0.0                 # standard deviation of each F/T sensor's constant force offset per axis, per run
-                                # (what is left of the offset calibration) [N]; 0.5 N with torque_bias 0.02 N m
-                                # leaves the swing foot 13-19 mm off its start after an aborted press (the
-                                # ascertainment safety test allows 10 mm): a robustness setting, off by default
-torque_bias: 0.0                # the same for the torques [N m]
+force_bias: 0.5                 # standard deviation of each F/T sensor's constant force offset per axis, per run
+                                # (what is left of the offset calibration; assumed: about the 0.45 N unloaded-noise
+                                # bound above) [N]; drawn from a stream of its own (the run's other noise unchanged)
+torque_bias: 0.02               # the same for the torques [N m] (0.1 % of the 20 N m range, assumed)
 force_dropout_sensor: ""        # fault injection: this F/T sensor (lfsensor, rfsensor; "" = none) stops streaming
 force_dropout_start: 0.0        # ... from this simulated time [s]
 force_dropout_duration: 0.0     # ... for this long (its reading holds and the driver publishes nothing) [s]
@@ -65,13 +64,12 @@ cameras:
                                 # +-1-3 mm at 1 m)
     depth_max_incidence: 1.3963 # no depth where the ray meets the surface more obliquely than this (80 deg; the
                                 # projected pattern smears beyond recognition); 0 = off [rad]
-    depth_baseline: 0.0         # structured-light projector this far along +x of the optical frame (a Kinect v1's
+    depth_baseline: 0.075       # structured-light projector this far along +x of the optical frame (a Kinect v1's
                                 # 7.5 cm, Khoshelham & Elberink 2012; the Astra is built alike): no depth in its
-                                # shadow beside a nearer edge; 0 = off [m]. Off by default until perception
-                                # copes: with 0.075 and depth_edge_jump 0.05 the perceived Fig. 9 terrain left
-                                # the planner no first step from the start stance (pipeline_plan.test)
-    depth_edge_jump: 0.0        # no depth on both pixels of a jump beyond this fraction of the nearer depth (an
-                                # object's outline); 0 = off [-]; 0.05 models it (see depth_baseline)
+                                # shadow beside a nearer edge; 0 = off [m]
+    depth_edge_jump: 0.05       # no depth on both pixels of a jump beyond this fraction of the nearer depth (an
+                                # object's outline, where the correlation window straddles two depths; the 5 % is
+                                # assumed); 0 = off [-]
     rgb_noise: 0.02             # colour noise std [0, 1]
   camera_front:
     width: 320
@@ -82,6 +80,6 @@ cameras:
     max_range: 8.0
     depth_noise: 0.0015
     depth_max_incidence: 1.3963
-    depth_baseline: 0.0
-    depth_edge_jump: 0.0
+    depth_baseline: 0.075
+    depth_edge_jump: 0.05
     rgb_noise: 0.02
