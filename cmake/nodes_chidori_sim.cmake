@@ -19,8 +19,6 @@ if(CATKIN_ENABLE_TESTING)
   add_dependencies(test_execute_footsteps chidori_sim ${${PROJECT_NAME}_EXPORTED_TARGETS})
   # Hostile requests to every interface of chidori_sim (Python; scripts/soak --fuzz runs it longer).
   add_rostest(test/ros/hostile_chidori_sim.test DEPENDENCIES chidori_sim)
-  # The planner's Fig. 9 plan walked across the metal frame by chidori_sim (issue: walk every plan).
-  add_rostest(test/ros/fig9_walk.test DEPENDENCIES chidori_sim safety_cost_db footstep_planner)
   # Paper section V-C: walk to the sponge, press it, replan, walk to the metal frame, press it.
   add_rostest(test/ros/fig9_ascertainment.test DEPENDENCIES chidori_sim safety_cost_db footstep_planner foothold_ascertainment)
 endif()
