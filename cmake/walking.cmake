@@ -17,7 +17,7 @@ if(CATKIN_ENABLE_TESTING)
   target_link_libraries(test_walking_envelope ${PROJECT_NAME}_test_support ${PROJECT_NAME}_planner)
   # The planner's own plans walked (flat jsk grid goals, fig6, fig9, stairs): all of them in
   # planned_walks_check, which scripts/soak --planned runs over noise seeds; the suite's
-  # test_walking_planned runs the ones that pass at every seed tried (fig6, stairs).
+  # test_walking_planned runs the ones that pass at every seed tried (stairs, fig6, fig9).
   catkin_add_executable_with_gtest(planned_walks_check test/walking/test_planned_walks.cpp EXCLUDE_FROM_ALL)
   target_link_libraries(planned_walks_check ${PROJECT_NAME}_test_support ${PROJECT_NAME}_planner)
   catkin_add_gtest(test_walking_planned test/walking/test_planned_walks.cpp WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})

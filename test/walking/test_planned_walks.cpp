@@ -124,9 +124,10 @@ TEST(PlannedWalks, FootholdsAtDifferentHeights) {
 int main(int argc, char** argv) {
   ::testing::InitGoogleTest(&argc, argv);
 #ifdef PLANNED_WALKS_SUITE
-  // test_walking_planned (scripts/test): the cases that pass at every noise seed tried; the flat
-  // grid and Fig. 9 end a walk 2-3 cm off at some seeds (planned_walks_check, scripts/soak --planned).
-  ::testing::GTEST_FLAG(filter) = "PlannedWalks.FootholdsAtDifferentHeights:Paper/PlannedWorld.*/0";
+  // test_walking_planned (scripts/test): the cases that passed at 20 of 20 noise seeds (stairs,
+  // Fig. 6, Fig. 9); the flat grid's longest walk ends 2.0-2.2 cm off at 1-2 of 20 seeds
+  // (planned_walks_check, scripts/soak --planned).
+  ::testing::GTEST_FLAG(filter) = "PlannedWalks.FootholdsAtDifferentHeights:Paper/PlannedWorld.*";
 #endif
   return RUN_ALL_TESTS();
 }
