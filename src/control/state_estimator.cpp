@@ -141,8 +141,9 @@ void StateEstimator::compute(double dt, const std::array<LegJoints, 2>& joints,
                                                   deflected(Leg::kRight, nominal[1], leg_deflection_[1])};
   const std::size_t a = index(estimate_.anchor);
   const Eigen::Isometry3d anchor = anchor_ground_ * Eigen::Translation3d(0.0, 0.0, -rubber_compression_[a]);
-  // Waist orientation: heading through the anchor's kinematics (the IMU's yaw drifts on a real
-  // robot), tilt from the IMU (a loaded sole rolls on its rubber, which the encoders cannot see).
+  // Waist orientation: tilt from the IMU (a loaded sole rolls on its rubber, which the encoders
+  // cannot see), heading through the anchor's kinematics (the IMU's own yaw drifts on a real robot)
+  // and then, once the gyro's bias is calibrated, from the gyro (gyroHeading).
   const Eigen::Matrix3d kinematic = anchor.linear() * in_waist[a].linear().transpose();
   Eigen::Matrix3d waist_rotation = kinematic;
   if (imu_orientation && parameters_.use_imu_tilt) {

@@ -1,9 +1,9 @@
 // Where the robot is, from what a real robot measures: the stance sole is the anchor (it does not
 // move while it carries load), leg kinematics from the joint encoders (with the legs' lumped
 // compliance, which the encoders do not see, modelled from the measured force) and the waist IMU
-// for the tilt and, through its gyro, the heading. The anchor is the ground under the sole (the rubber's compression is modelled from
-// the force, so a sole that takes more load sinks). Gives the sole poses and the waist / base poses
-// in the odometry frame. ROS-free.
+// for the tilt and, through its gyro, the heading. The anchor is the ground under the sole (the
+// rubber's compression is modelled from the force, so a sole that takes more load sinks). Gives the
+// sole poses and the waist / base poses in the odometry frame. ROS-free.
 #pragma once
 
 #include "safe_locomotion/control/body_target.hpp"
