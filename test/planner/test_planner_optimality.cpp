@@ -108,6 +108,16 @@ terrain::SafetyCostTable smallCosts() {
   return t;
 }
 
+// Fig. 6 at the tests' 2 cm grid with the paper's costs, and the request across it.
+class PlannerOptimalityOnFig6 : public ::testing::Test {
+ protected:
+  const FootstepModel model{chidori()};
+  const scenario::Scenario scene{planner_scenes::fig6()};
+  const terrain::TerrainMap map{terrain::rasterizeScenario(scene, terrain::RasterOptions{0.02, 0.2})};
+  const terrain::SafetyCostTable costs{planner_scenes::fig6Costs()};
+  const PlanRequest request{requestFor(scene, model)};
+};
+
 }  // namespace
 
 TEST(PlannerOptimality, AStarCostEqualsExhaustiveDijkstra) {
@@ -306,15 +316,10 @@ TEST(PlannerOptimality, BoundsKeptAfterACostRoseAndRebuiltAfterOneFellStayOptima
   EXPECT_GE(kept, 6);
 }
 
-TEST(PlannerOptimality, BoundsKeptAfterAFloorChangeNearTheStartRebuiltNearAFoothold) {
+TEST_F(PlannerOptimalityOnFig6, BoundsKeptAfterAFloorChangeNearTheStartRebuiltNearAFoothold) {
   // Fig. 6: a 0.2 m patch of free floor beside the start raised by 1 cm (a new cloud) keeps the
   // heuristic, the pit filled in beside the metal frame rebuilds it; each replan costs what a fresh
   // (optimal) planner finds on the new map, within the reported bound.
-  const FootstepModel model = chidori();
-  const scenario::Scenario scene = planner_scenes::fig6();
-  const terrain::TerrainMap map = terrain::rasterizeScenario(scene, terrain::RasterOptions{0.02, 0.2});
-  const terrain::SafetyCostTable costs = planner_scenes::fig6Costs();
-  const PlanRequest request = requestFor(scene, model);
   PlannerParameters p;
   p.time_limit = 30.0;
   FootstepPlanner planner(model, p);
@@ -356,14 +361,9 @@ TEST(PlannerOptimality, BoundsKeptAfterAFloorChangeNearTheStartRebuiltNearAFooth
   EXPECT_LE(bridged.statistics.path_cost, near_start.statistics.path_cost + 1e-6);
 }
 
-TEST(PlannerOptimality, NewParametersNeverKeepTheOldBounds) {
+TEST_F(PlannerOptimalityOnFig6, NewParametersNeverKeepTheOldBounds) {
   // Bounds built with w_s = 0 are far below the cost-to-go with w_s = 1: after setParameters the
   // heuristic starts afresh (even when the new graph lands at the old one's address).
-  const FootstepModel model = chidori();
-  const scenario::Scenario scene = planner_scenes::fig6();
-  const terrain::TerrainMap map = terrain::rasterizeScenario(scene, terrain::RasterOptions{0.02, 0.2});
-  const terrain::SafetyCostTable costs = planner_scenes::fig6Costs();
-  const PlanRequest request = requestFor(scene, model);
   PlannerParameters p;
   p.time_limit = 30.0;
   FootstepPlanner fresh(model, p);
@@ -417,17 +417,12 @@ TEST(PlannerOptimality, AChangeWithinAStrideOfAHeightStepRebuilds) {
   EXPECT_NEAR(r.statistics.path_cost, reference.statistics.path_cost, 1e-6);
 }
 
-TEST(PlannerOptimality, AKeptHeuristicIsDroppedWhenThePlanRoseOrItsSearchOutgrewTheBudget) {
+TEST_F(PlannerOptimalityOnFig6, AKeptHeuristicIsDroppedWhenThePlanRoseOrItsSearchOutgrewTheBudget) {
   // Fig. 6, whose plan crosses on the metal frame. A rise elsewhere (the sponge) keeps the heuristic
   // unless its search outgrows stale_expansion_budget (1 here: it must then rebuild and search
   // again); a rise on the plan's own metal frame past the stale bound rebuilds it at once. With
   // the budget 0 both keep it (bound 1.05). Every replan costs what a fresh planner finds, within
   // the reported bound.
-  const FootstepModel model = chidori();
-  const scenario::Scenario scene = planner_scenes::fig6();
-  const terrain::TerrainMap map = terrain::rasterizeScenario(scene, terrain::RasterOptions{0.02, 0.2});
-  const terrain::SafetyCostTable costs = planner_scenes::fig6Costs();
-  const PlanRequest request = requestFor(scene, model);
   PlannerParameters p;
   p.time_limit = 30.0;
   p.max_expansions = 2000000;
