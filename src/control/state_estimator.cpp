@@ -11,6 +11,8 @@ namespace safe_locomotion::control {
 std::string validate(const EstimatorParameters& p) {
   if (!(p.contact_off >= 0.0 && p.contact_on > p.contact_off && std::isfinite(p.contact_on)))
     return "estimator: need 0 <= contact_off < contact_on [N]";
+  if (!(p.anchor_handover_share >= 0.5 && p.anchor_handover_share <= 1.0))
+    return "estimator: anchor_handover_share must be in [0.5, 1]";
   if (!(p.gyro_bias_time > 0.0 && std::isfinite(p.gyro_bias_time))) return "estimator: gyro_bias_time must be > 0 [s]";
   if (!(p.rest_rate >= 0.0 && std::isfinite(p.rest_rate))) return "estimator: rest_rate must be >= 0 [rad/s]";
   if (!(p.rest_time >= 0.0 && std::isfinite(p.rest_time))) return "estimator: rest_time must be >= 0 [s]";
@@ -118,10 +120,15 @@ const StateEstimate& StateEstimator::update(double dt, const std::array<LegJoint
     const double threshold = estimate_.loaded[j] ? parameters_.contact_off : parameters_.contact_on;
     estimate_.loaded[j] = normal_force[j] > threshold;
   }
-  // The anchor moves to the other sole once it is the only loaded one: the ground under that sole,
-  // where the chain through the old anchor put it at the last tick.
+  // The anchor moves to the other sole once that one bears most of the load (or is the only loaded
+  // one): the ground under that sole, where the chain through the old anchor put it at the last tick.
+  // A foothold that sinks under a sole and springs back as it unloads (the Fig. 9 metal frame,
+  // ~5 mm) otherwise drifts the estimate by the whole spring-back at every step on it.
   const Leg other = otherLeg(estimate_.anchor);
-  if (!estimate_.loaded[index(estimate_.anchor)] && estimate_.loaded[index(other)]) {
+  const double total = std::max(0.0, normal_force[0]) + std::max(0.0, normal_force[1]);
+  const bool other_bears_most =
+      total > 0.0 && std::max(0.0, normal_force[index(other)]) > parameters_.anchor_handover_share * total;
+  if (estimate_.loaded[index(other)] && (!estimate_.loaded[index(estimate_.anchor)] || other_bears_most)) {
     anchor_ground_ = groundUnder(estimate_.sole[index(other)], rubber_compression_[index(other)]);
     estimate_.anchor = other;
   }

@@ -1,5 +1,6 @@
 // State estimation from encoders, F/T and IMU: with exact joint readings the estimate reproduces the
-// true soles and waist; the anchor moves to the other sole when the old one unloads; the leg
+// true soles and waist; the anchor moves to the other sole when that one bears most of the load
+// (a compliant foothold then does not drift the height); the leg
 // compliance is folded in from the force; the IMU's heading is not trusted, its gyro is (with its
 // bias learned while standing still); bad samples are refused.
 #include "safe_locomotion/control/leg_kinematics.hpp"
@@ -126,6 +127,43 @@ TEST(StateEstimator, LegComplianceAndRubberAreSpringDampersDrivenByTheForce) {
   EXPECT_NEAR(estimator.estimate().sole[0].translation().z(), -(800 - 400) / 3.0e5, 1e-9);
 }
 
+// Both soles on a compliant foothold (the Fig. 9 metal frame: 1.36e5 N/m, ~5 mm under the whole
+// weight), which the encoders cannot see: the weight shifts from foot to foot eight times, each sole
+// sinking and springing back with its load. The anchor passes over at half the load, so the unseen
+// spring-back of the old anchor cancels the unseen sink of the new one; held until unloaded, each
+// shift lost the whole spring-back (~4.8 mm a step, 2 cm over Fig. 9's frame steps).
+TEST(StateEstimator, ACompliantFootholdDoesNotDriftTheHeight) {
+  Rig rig;
+  const double weight = 660.0, ground_stiffness = 1.36e5;
+  const auto waist_error_after_shifts = [&](const EstimatorParameters& parameters) {
+    StateEstimator estimator(rig.model, parameters);
+    const Eigen::Isometry3d waist = pose(0.0, 0.0, 0.6);
+    const auto soles_under = [&](const std::array<double, 2>& force) {
+      return std::array<Eigen::Isometry3d, 2>{pose(0.0, 0.1, -force[0] / ground_stiffness),
+                                              pose(0.0, -0.1, -force[1] / ground_stiffness)};
+    };
+    EXPECT_EQ(estimator.reset(soles_under({weight, 0.0})), "");
+    double worst = 0.0;
+    for (int shift = 0; shift < 8; ++shift) {
+      for (int i = 0; i <= 200; ++i) {
+        const double to_right = (shift % 2 == 0 ? i : 200 - i) / 200.0;
+        const std::array<double, 2> force{weight * (1.0 - to_right), weight * to_right};
+        const StateEstimate& e = estimator.update(0.001, rig.joints(waist, soles_under(force)), force,
+                                                  Eigen::Quaterniond::Identity());
+        EXPECT_TRUE(e.valid);
+        worst = std::max(worst, std::abs(e.waist.translation().z() - waist.translation().z()));
+      }
+    }
+    return std::make_pair(worst, std::abs(estimator.estimate().waist.translation().z() - waist.translation().z()));
+  };
+  const auto [worst, final_error] = waist_error_after_shifts({});
+  EXPECT_LT(final_error, 2e-4) << "after 8 shifts";
+  EXPECT_LT(worst, 0.6 * weight / ground_stiffness) << "within a shift: about half the sink";
+  EstimatorParameters hold_until_unloaded;
+  hold_until_unloaded.anchor_handover_share = 1.0;
+  EXPECT_GT(waist_error_after_shifts(hold_until_unloaded).second, 8 * 0.8 * weight / ground_stiffness);
+}
+
 // A loaded sole that twists on the ground turns the whole robot with it; the joints do not change,
 // so only the gyro sees it. Its bias is learned while both feet stand still.
 TEST(StateEstimator, TheGyroSeesATwistOfTheLoadedSoleAndItsBiasIsLearnedAtRest) {
@@ -200,6 +238,11 @@ TEST(StateEstimator, BadSamplesAndParametersAreRefused) {
   EstimatorParameters no_bias_time;
   no_bias_time.gyro_bias_time = 0.0;
   EXPECT_THROW(StateEstimator(rig.model, no_bias_time), std::invalid_argument);
+  for (const double share : {0.4, 1.1, std::nan("")}) {
+    EstimatorParameters bad_share;
+    bad_share.anchor_handover_share = share;
+    EXPECT_THROW(StateEstimator(rig.model, bad_share), std::invalid_argument) << share;
+  }
   const Eigen::Vector3d nan_rate(0.0, 0.0, std::nan(""));
   EXPECT_FALSE(estimator.update(0.001, q, {300, 300}, Eigen::Quaterniond::Identity(), nan_rate).valid) << "NaN gyro";
 }
