@@ -21,6 +21,8 @@ if(CATKIN_ENABLE_TESTING)
   add_rostest(test/ros/hostile_chidori_sim.test DEPENDENCIES chidori_sim)
   # Paper section V-C: walk to the sponge, press it, replan, walk to the metal frame, press it.
   add_rostest(test/ros/fig9_ascertainment.test DEPENDENCIES chidori_sim safety_cost_db footstep_planner foothold_ascertainment)
+  # The planner's Fig. 9 plan across the metal frame, walked through the real nodes.
+  add_rostest(test/ros/fig9_walk.test DEPENDENCIES chidori_sim safety_cost_db footstep_planner)
 endif()
 
 install(TARGETS chidori_sim ${PROJECT_NAME}_sim_ros

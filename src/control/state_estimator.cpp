@@ -123,7 +123,7 @@ const StateEstimate& StateEstimator::update(double dt, const std::array<LegJoint
   // The anchor moves to the other sole once that one bears most of the load (or is the only loaded
   // one): the ground under that sole, where the chain through the old anchor put it at the last tick.
   // A foothold that sinks under a sole and springs back as it unloads (the Fig. 9 metal frame,
-  // ~5 mm) otherwise drifts the estimate by the whole spring-back at every step on it.
+  // ~5 mm) otherwise drifts the estimate by its whole spring-back at every step on it.
   const Leg other = otherLeg(estimate_.anchor);
   const double total = std::max(0.0, normal_force[0]) + std::max(0.0, normal_force[1]);
   const bool other_bears_most =

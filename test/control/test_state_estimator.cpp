@@ -127,15 +127,16 @@ TEST(StateEstimator, LegComplianceAndRubberAreSpringDampersDrivenByTheForce) {
   EXPECT_NEAR(estimator.estimate().sole[0].translation().z(), -(800 - 400) / 3.0e5, 1e-9);
 }
 
-// Both soles on a compliant foothold (the Fig. 9 metal frame: 1.36e5 N/m, ~5 mm under the whole
+// Both soles on a compliant foothold (the Fig. 9 metal frame: 1.36e5 N/m, 4.9 mm under the whole
 // weight), which the encoders cannot see: the weight shifts from foot to foot eight times, each sole
-// sinking and springing back with its load. The anchor passes over at half the load, so the unseen
-// spring-back of the old anchor cancels the unseen sink of the new one; held until unloaded, each
-// shift lost the whole spring-back (~4.8 mm a step, 2 cm over Fig. 9's frame steps).
-TEST(StateEstimator, ACompliantFootholdDoesNotDriftTheHeight) {
+// sinking and springing back with its load. Each shift loses (2 share - 1) of the sink: the unseen
+// spring-back of the old anchor down to 1 - share of its load, less the unseen sink of the new one
+// from share up. Held until unloaded (share 1), each shift lost the whole spring-back.
+TEST(StateEstimator, ACompliantFootholdDriftsTheHeightByTheHandoverShare) {
   Rig rig;
-  const double weight = 660.0, ground_stiffness = 1.36e5;
-  const auto waist_error_after_shifts = [&](const EstimatorParameters& parameters) {
+  const double weight = 660.0, ground_stiffness = 1.36e5, sink = weight / ground_stiffness;
+  const int shifts = 8;
+  const auto height_error_after_shifts = [&](const EstimatorParameters& parameters) {
     StateEstimator estimator(rig.model, parameters);
     const Eigen::Isometry3d waist = pose(0.0, 0.0, 0.6);
     const auto soles_under = [&](const std::array<double, 2>& force) {
@@ -143,25 +144,22 @@ TEST(StateEstimator, ACompliantFootholdDoesNotDriftTheHeight) {
                                               pose(0.0, -0.1, -force[1] / ground_stiffness)};
     };
     EXPECT_EQ(estimator.reset(soles_under({weight, 0.0})), "");
-    double worst = 0.0;
-    for (int shift = 0; shift < 8; ++shift) {
-      for (int i = 0; i <= 200; ++i) {
-        const double to_right = (shift % 2 == 0 ? i : 200 - i) / 200.0;
+    for (int shift = 0; shift < shifts; ++shift) {
+      for (int i = 0; i <= 1000; ++i) {
+        const double to_right = (shift % 2 == 0 ? i : 1000 - i) / 1000.0;
         const std::array<double, 2> force{weight * (1.0 - to_right), weight * to_right};
-        const StateEstimate& e = estimator.update(0.001, rig.joints(waist, soles_under(force)), force,
-                                                  Eigen::Quaterniond::Identity());
-        EXPECT_TRUE(e.valid);
-        worst = std::max(worst, std::abs(e.waist.translation().z() - waist.translation().z()));
+        EXPECT_TRUE(estimator.update(0.001, rig.joints(waist, soles_under(force)), force, Eigen::Quaterniond::Identity()).valid);
       }
     }
-    return std::make_pair(worst, std::abs(estimator.estimate().waist.translation().z() - waist.translation().z()));
+    return std::abs(estimator.estimate().waist.translation().z() - waist.translation().z());
   };
-  const auto [worst, final_error] = waist_error_after_shifts({});
-  EXPECT_LT(final_error, 2e-4) << "after 8 shifts";
-  EXPECT_LT(worst, 0.6 * weight / ground_stiffness) << "within a shift: about half the sink";
+  const double share = EstimatorParameters{}.anchor_handover_share;
+  EXPECT_NEAR(height_error_after_shifts({}), shifts * (2 * share - 1) * sink, 0.05 * shifts * sink);
   EstimatorParameters hold_until_unloaded;
   hold_until_unloaded.anchor_handover_share = 1.0;
-  EXPECT_GT(waist_error_after_shifts(hold_until_unloaded).second, 8 * 0.8 * weight / ground_stiffness);
+  const double held = height_error_after_shifts(hold_until_unloaded);
+  EXPECT_NEAR(held, shifts * sink, 0.1 * shifts * sink);
+  EXPECT_LT(height_error_after_shifts({}), 0.25 * held);
 }
 
 // A loaded sole that twists on the ground turns the whole robot with it; the joints do not change,

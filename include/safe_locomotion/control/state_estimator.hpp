@@ -33,11 +33,14 @@ struct EstimatorParameters {
   double contact_on{50.0};   ///< a foot becomes loaded above this normal force [N] (hrpsys Stabilizer)
   double contact_off{25.0};  ///< and unloaded below this one [N], < contact_on
   /// The anchor passes to the other sole once that one carries more than this share of the two
-  /// soles' normal force (or the anchor is unloaded). At one half a foothold's own compliance, which
-  /// the encoders cannot see, cancels over a step: the unseen spring-back of the unloading anchor
-  /// down to half its load equals the unseen sink of the new one from half its load. Any other
-  /// share leaves (2 share - 1) of the sink per step; 1 holds the anchor until it is unloaded.
-  double anchor_handover_share{0.5};
+  /// soles' normal force (or the anchor is unloaded). A foothold's own compliance, which the
+  /// encoders cannot see, then costs (2 share - 1) of its sink per weight shift: the unseen
+  /// spring-back of the unloading anchor down to 1 - share of its load, less the unseen sink of the
+  /// new one from share up. 1 holds the anchor until it is unloaded (the whole spring-back lost,
+  /// ~5 mm a step on the Fig. 9 metal frame); at 0.5 the anchor flickers between soles standing
+  /// evenly loaded, and each flick adds the legs' model error (flat walk 23 mm off, against 2.5 mm
+  /// at 0.6-0.8).
+  double anchor_handover_share{0.6};
   bool use_imu_tilt{true};   ///< waist roll and pitch from the IMU (else from the anchor sole)
   /// Waist heading from the gyro integrated (its bias calibrated while the robot first stands
   /// still), else from the anchor's kinematics, which cannot see a loaded sole twisting on the ground.
