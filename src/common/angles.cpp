@@ -34,4 +34,16 @@ Eigen::Isometry3d midFootFrame(const Eigen::Isometry3d& left, const Eigen::Isome
   return frame;
 }
 
+Eigen::Isometry3d mapFromOdom(const Eigen::Isometry3d& true_waist, const std::array<Eigen::Isometry3d, 2>& true_soles,
+                              const Eigen::Isometry3d& estimated_waist,
+                              const std::array<Eigen::Isometry3d, 2>& estimated_soles) {
+  Eigen::Isometry3d map_from_odom = Eigen::Isometry3d::Identity();
+  map_from_odom.linear() =
+      Eigen::AngleAxisd(wrapAngle(yawOf(true_waist) - yawOf(estimated_waist)), Eigen::Vector3d::UnitZ()).toRotationMatrix();
+  const Eigen::Vector3d true_middle = 0.5 * (true_soles[0].translation() + true_soles[1].translation());
+  const Eigen::Vector3d estimated_middle = 0.5 * (estimated_soles[0].translation() + estimated_soles[1].translation());
+  map_from_odom.translation() = true_middle - map_from_odom.linear() * estimated_middle;
+  return map_from_odom;
+}
+
 }  // namespace safe_locomotion

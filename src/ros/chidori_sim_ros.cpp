@@ -282,19 +282,19 @@ void ChidoriSimRos::publishState() {
   joint_state_pub_.publish(joints);
 
   // With a hosted controller, odom -> base_link is its estimate and map -> odom the perfect
-  // localisation that puts the feet where the simulator has them (footsteps are placed against the
-  // feet; the waist's estimate differs from its truth by what the legs' compliance hides from the
-  // encoders: 0.5 deg of yaw put a step 2 m away 17 mm off); without one, odom is the truth.
+  // localisation (mapFromOdom: the waist's heading error, the soles' middle where the simulator has
+  // it); without one, odom is the truth.
   const std::string& base = description_.hardware.root_link;
   const Eigen::Isometry3d truth = sim_->linkPose(base);
   if (!host_) {
     tf_broadcaster_.sendTransform(transformMsg(truth, odom_frame_, base, stamp));
   } else if (host_->host().estimate().valid) {
     const auto& estimate = host_->host().estimate();
-    const Eigen::Isometry3d left = sim_->linkPose(description_.forceSensor(Leg::kLeft).sole_frame);
-    const Eigen::Isometry3d right = sim_->linkPose(description_.forceSensor(Leg::kRight).sole_frame);
+    const std::array<Eigen::Isometry3d, 2> soles{sim_->linkPose(description_.forceSensor(Leg::kLeft).sole_frame),
+                                                 sim_->linkPose(description_.forceSensor(Leg::kRight).sole_frame)};
     tf_broadcaster_.sendTransform(transformMsg(
-        midFootFrame(left, right) * midFootFrame(estimate.sole[0], estimate.sole[1]).inverse(), map_frame_, odom_frame_, stamp));
+        mapFromOdom(sim_->linkPose(description_.hardware.waist_link), soles, estimate.waist, estimate.sole), map_frame_,
+        odom_frame_, stamp));
   }
 }
 

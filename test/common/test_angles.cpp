@@ -34,6 +34,33 @@ TEST(Angles, WithYawKeepsTheTilt) {
   EXPECT_NEAR((w * Eigen::Vector3d::UnitZ()).z(), (r * Eigen::Vector3d::UnitZ()).z(), 1e-12);
 }
 
+// The estimate is the truth seen from a drifted odometry frame (turned 0.3 rad, shifted), except that
+// each loaded sole's estimated heading is off by its leg's unseen twist: the transform follows the
+// waist's heading, and the soles' middle lands where the truth has it.
+TEST(Angles, MapFromOdomTakesTheHeadingFromTheWaist) {
+  Eigen::Isometry3d odom_from_map = Eigen::Isometry3d::Identity();
+  odom_from_map.translate(Eigen::Vector3d(0.5, -0.2, 0.03));
+  odom_from_map.rotate(Eigen::AngleAxisd(0.3, Eigen::Vector3d::UnitZ()));
+  const auto pose = [](double x, double y, double z, double yaw) {
+    Eigen::Isometry3d p = Eigen::Isometry3d::Identity();
+    p.translate(Eigen::Vector3d(x, y, z));
+    p.rotate(Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()));
+    return p;
+  };
+  const Eigen::Isometry3d true_waist = pose(1.0, 2.0, 0.7, 0.5);
+  const std::array<Eigen::Isometry3d, 2> true_soles{pose(1.1, 2.1, 0.0, 0.5), pose(0.9, 1.9, 0.0, 0.6)};
+  std::array<Eigen::Isometry3d, 2> estimated_soles{odom_from_map * true_soles[0], odom_from_map * true_soles[1]};
+  estimated_soles[0].rotate(Eigen::AngleAxisd(0.002, Eigen::Vector3d::UnitZ()));  // the legs' unseen twists
+  estimated_soles[1].rotate(Eigen::AngleAxisd(0.003, Eigen::Vector3d::UnitZ()));
+  const Eigen::Isometry3d map_from_odom = mapFromOdom(true_waist, true_soles, odom_from_map * true_waist, estimated_soles);
+  EXPECT_TRUE(map_from_odom.isApprox(odom_from_map.inverse(), 1e-12));
+  // Taken from the soles' headings instead, a point 3 m away would land 7.5 mm off.
+  const Eigen::Isometry3d from_soles =
+      midFootFrame(true_soles[0], true_soles[1]) * midFootFrame(estimated_soles[0], estimated_soles[1]).inverse();
+  const Eigen::Vector3d far = odom_from_map * Eigen::Vector3d(4.0, 2.0, 0.0);
+  EXPECT_NEAR((from_soles * far - map_from_odom * far).norm(), 0.0075, 0.0005);
+}
+
 TEST(Leg, OtherAndIndex) {
   EXPECT_EQ(otherLeg(Leg::kLeft), Leg::kRight);
   EXPECT_EQ(index(Leg::kRight), 1u);

@@ -107,12 +107,9 @@ bool WalkingRig::walk(const std::vector<sc::Footstep>& steps, double timeout, co
 }
 
 Eigen::Isometry3d WalkingRig::odomFromMap() const {
-  // From the soles, not the waist: footsteps are placed against the feet, and the waist's estimate
-  // differs from its truth in tilt and yaw by what the legs' compliance hides from the encoders
-  // (a 0.5 deg yaw there put a step 2 m away 17 mm off).
-  const std::array<Eigen::Isometry3d, 2>& estimated = host_->estimate().sole;
-  const std::array<Eigen::Isometry3d, 2> truth = trueSoles();
-  return midFootFrame(estimated[0], estimated[1]) * midFootFrame(truth[0], truth[1]).inverse();
+  // chidori_sim's map -> odom: the waist's heading (the gyro's), the soles' middle.
+  const sc::StateEstimate& e = host_->estimate();
+  return mapFromOdom(sim_->linkPose(description_.hardware.waist_link), trueSoles(), e.waist, e.sole).inverse();
 }
 
 std::array<Eigen::Isometry3d, 2> WalkingRig::trueSoles() const {

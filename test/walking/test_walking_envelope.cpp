@@ -5,8 +5,9 @@
 // localisation would) and walked in the odometry frame; each landing is measured against the other
 // sole (the step placed against the step asked for), free of the odometry's drift over the run. Each trial steps the right foot to the successor, then
 // brings the left beside it (nominal separation); the next trial starts where the last ended.
-// The test runs the set's extremes (every combination of its smallest and largest dx, lateral and
-// turn, and dx = 0); WALKING_ENVELOPE_FULL=1 (scripts/soak) runs all of it.
+// The test runs the envelope's corners (its limits) and the set's extremes (every combination of
+// its smallest and largest dx, lateral and turn, and dx = 0); WALKING_ENVELOPE_FULL=1 (scripts/soak)
+// runs the corners and all of the set.
 #include "safe_locomotion/planner/footstep_model.hpp"
 #include "walking_rig.hpp"
 
@@ -22,12 +23,6 @@ namespace safe_locomotion::walking_test {
 namespace {
 
 constexpr double kMaxError = 0.02;  // [m]
-// Mid-walk (after two 0.2 m steps forward) the step backwards (dx -0.15, lateral 0.28, 20 deg) falls
-// when it comes after the other mid-walk trials of the run, though it walks from a fresh start, and
-// a longer step time (1.3 s, 1.6 s) does not save it. Until that is understood, mid-walk trials cover
-// the successors from in place forward.
-constexpr double kMidWalkMinDx = 0.0;  // [m]
-
 // The swing sole `offset` (dx, lateral, outward turn) from `stance`, for `swing`.
 Eigen::Isometry3d stepFrom(const Eigen::Isometry3d& stance, sc::Leg swing, double dx, double lateral, double turn) {
   const double side = swing == sc::Leg::kLeft ? 1.0 : -1.0;
@@ -39,8 +34,28 @@ Eigen::Isometry3d stepFrom(const Eigen::Isometry3d& stance, sc::Leg swing, doubl
   return target;
 }
 
+// The envelope's own corners (its limits, not only the successor grid inside them): forward and
+// back, the narrowest and widest separation, in place and at either turn limit, where the soles keep
+// their gap.
+std::vector<planner::StepOffset> envelopeCorners(const planner::FootstepModel& model) {
+  const planner::StepLimits& l = model.limits;
+  std::vector<planner::StepOffset> corners;
+  for (const double dx : {-l.max_backward, 0.0, l.max_forward})
+    for (const double lateral : {l.min_lateral, l.max_lateral})
+      for (const double turn : {-l.max_turn_in, 0.0, l.max_turn_out}) {
+        const planner::StepOffset offset{dx, lateral, turn};
+        const planner::FootPose2D swing{dx, -lateral, -turn};  // the right foot from the left at the origin
+        if (planner::withinStepLimits(model, {}, swing, sc::Leg::kRight)) corners.push_back(offset);
+      }
+  return corners;
+}
+
 std::vector<planner::StepOffset> successorsUnderTest(const planner::FootstepModel& model) {
-  if (const char* full = std::getenv("WALKING_ENVELOPE_FULL"); full && std::string(full) == "1") return model.successors;
+  std::vector<planner::StepOffset> chosen = envelopeCorners(model);
+  if (const char* full = std::getenv("WALKING_ENVELOPE_FULL"); full && std::string(full) == "1") {
+    chosen.insert(chosen.end(), model.successors.begin(), model.successors.end());
+    return chosen;
+  }
   std::set<double> dx, lateral, turn;
   for (const planner::StepOffset& s : model.successors) {
     dx.insert(s.dx);
@@ -50,7 +65,6 @@ std::vector<planner::StepOffset> successorsUnderTest(const planner::FootstepMode
   const auto extremes = [](const std::set<double>& v) { return std::set<double>{*v.begin(), *v.rbegin()}; };
   std::set<double> dxs = extremes(dx);
   dxs.insert(0.0);
-  std::vector<planner::StepOffset> chosen;
   for (const planner::StepOffset& s : model.successors) {
     if (dxs.count(s.dx) && extremes(lateral).count(s.lateral) && extremes(turn).count(s.turn)) chosen.push_back(s);
   }
@@ -64,12 +78,16 @@ TEST_P(WalkingEnvelope, EverySuccessorLandsWithin2cm) {
   const planner::FootstepModel model = planner::loadFootstepModel("config/chidori_footsteps.yaml");
   const std::vector<planner::StepOffset> successors = successorsUnderTest(model);
   ASSERT_GT(successors.size(), 8u);
-  WalkingRig rig(scenario::loadScenario("config/worlds/flat.yaml"));
+  // The trials walk on from where the last ended, mid-walk ones 0.55-0.7 m forward each: the floor
+  // is made large enough (flat.yaml's ends 4 m ahead, where the mid-walk trials once walked off it).
+  scenario::Scenario world = scenario::loadScenario("config/worlds/flat.yaml");
+  world.floor.size = {400.0, 400.0};
+  world.floor.center = {0.0, 0.0};
+  WalkingRig rig(world);
   ASSERT_TRUE(rig.standUp()) << "did not settle to standing";
   double worst = 0.0;
   int trials = 0;
   for (const planner::StepOffset& s : successors) {
-    if (mid_walk && s.dx < kMidWalkMinDx) continue;  // see kMidWalkMinDx
     std::array<Eigen::Isometry3d, 2> now = rig.trueSoles();
     for (Eigen::Isometry3d& sole : now) sole = stepFrom(sole, sc::Leg::kLeft, 0.0, 0.0, 0.0);  // on the floor, flat
     for (Eigen::Isometry3d& sole : now) sole.translation().z() = 0.0;
