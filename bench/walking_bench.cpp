@@ -4,9 +4,11 @@
 // simulated second, start hold and settle excluded), the worst landed sole error (simulator's truth),
 // the state estimate's error, the host's wall time per 1 kHz tick and the real-time factor. Then the
 // step envelope's longest stride (the largest of 0.30, 0.25, 0.20 m ahead of the other foot that 10
-// steps walk with every landing within 2 cm) and its speed, and the footstep planner's own plans of
-// fig6.yaml and fig9.yaml walked end to end (Table IV's costs known): falls and worst landing. The
-// last line is key=value pairs.
+// steps walk with every landing within 2 cm) and its speed against the 0.1 m strides' of the same
+// run (walk_speed_ratio), the envelope's extreme steps (its corners, from standing and mid-walk),
+// and the footstep planner's own plans of fig6.yaml and fig9.yaml walked end to end (Table IV's costs
+// known): falls and worst landing. The last line is key=value pairs.
+#include "envelope_trials.hpp"
 #include "planned_walk.hpp"
 #include "safe_locomotion/terrain/scenario_rasterizer.hpp"
 #include "walking_rig.hpp"
@@ -101,6 +103,9 @@ int main() {
               worst_deg, worst_estimate_mm);
   std::printf("  controller host %.1f us per tick over %ld ticks (estimate, preview gait, 3 rounds of IK)\n",
               us_per_tick, ticks);
+  // The baseline: the 0.1 m strides the walking tests used before the envelope was walked.
+  const double baseline_speed = stride * (n - 1) / stepping_time;  // [m/s]
+  std::printf("  %.3f m/s (the baseline of walk_speed_ratio)\n", baseline_speed);
 
   double max_forward = 0.0, speed = 0.0;
   for (double dx : {0.30, 0.25, 0.20}) {
@@ -112,6 +117,22 @@ int main() {
       speed = stride.speed;
       break;
     }
+  }
+  // The envelope's corners, from standing and mid-walk (test_walking_envelope's trials).
+  const auto model = safe_locomotion::planner::loadFootstepModel("config/chidori_footsteps.yaml");
+  const auto corners = wt::envelopeCorners(model);
+  int corner_failures = 0, corner_trials = 0;
+  double corner_worst = 0.0;
+  for (const bool mid_walk : {false, true}) {
+    wt::WalkingRig corner_rig(wt::envelopeWorld());
+    if (!corner_rig.standUp()) return 1;
+    const wt::EnvelopeTrials trials = wt::walkEnvelopeTrials(corner_rig, model, corners, mid_walk, 0.02);
+    for (const std::string& failure : trials.failures) std::printf("  envelope corner FAILED: %s\n", failure.c_str());
+    std::printf("envelope corners %s: %d of %zu walked, worst landing %.2f mm\n", mid_walk ? "mid-walk" : "from standing",
+                trials.trials, corners.size(), 1000 * trials.worst);
+    corner_failures += static_cast<int>(trials.failures.size());
+    corner_trials += trials.trials;
+    corner_worst = std::max(corner_worst, trials.worst);
   }
   int falls = 0;
   double planned_worst = 0.0;
@@ -127,8 +148,10 @@ int main() {
   }
   std::printf("completed=%d steps=%d step_time_s=%.3f steps_per_sim_s=%.3f sole_error_mm=%.2f yaw_error_deg=%.2f "
               "estimate_error_mm=%.2f controller_us_per_tick=%.2f rtf=%.2f max_forward_m=%.2f planned_walk_falls=%d "
-              "planned_walk_sole_error_mm=%.2f walk_speed_mps=%.3f\n",
+              "planned_walk_sole_error_mm=%.2f walk_speed_mps=%.3f walk_speed_ratio=%.2f envelope_corner_trials=%d "
+              "envelope_corner_failures=%d envelope_corner_error_mm=%.2f\n",
               ok ? 1 : 0, n, g.step_time, n / stepping_time, worst_mm, worst_deg, worst_estimate_mm, us_per_tick,
-              walk_time / wall, max_forward, falls, 1000 * planned_worst, speed);
+              walk_time / wall, max_forward, falls, 1000 * planned_worst, speed, speed / baseline_speed, corner_trials,
+              corner_failures, 1000 * corner_worst);
   return ok ? 0 : 1;
 }

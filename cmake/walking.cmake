@@ -1,7 +1,8 @@
 # Walking and stance control in simulation: the controller host driving the simulated robot through
 # the robot interface, with one shared rig (test/support) for the tests and the bench. ROS-free;
 # run from the package root.
-add_library(${PROJECT_NAME}_test_support STATIC test/support/planned_walk.cpp test/support/walking_rig.cpp)
+add_library(${PROJECT_NAME}_test_support STATIC test/support/envelope_trials.cpp test/support/planned_walk.cpp
+  test/support/walking_rig.cpp)
 target_include_directories(${PROJECT_NAME}_test_support PUBLIC test/support)
 target_link_libraries(${PROJECT_NAME}_test_support PUBLIC ${PROJECT_NAME}_control ${PROJECT_NAME}_sim ${PROJECT_NAME}_planner)
 

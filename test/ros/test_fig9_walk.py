@@ -89,7 +89,8 @@ class Fig9WalkTest(unittest.TestCase):
             x, y, z = self.sole_in_map(frame)
             p = last[leg]
             error = math.sqrt((x - p.x) ** 2 + (y - p.y) ** 2 + (z - p.z) ** 2)
-            rospy.loginfo('fig9 walk: %d steps, %s final %.1f mm from its footstep', len(steps), frame, 1000 * error)
+            rospy.loginfo('fig9 walk: %d steps, %s final %.1f mm from its footstep (x %.1f, y %.1f, z %.1f mm)', len(steps),
+                          frame, 1000 * error, 1000 * (x - p.x), 1000 * (y - p.y), 1000 * (z - p.z))
             self.assertLess(error, MAX_LANDING_ERROR, frame)
 
 

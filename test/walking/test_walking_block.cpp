@@ -3,7 +3,8 @@
 // sole lands within 2 cm and 3 degrees of its footstep, on top of the block when the footstep is
 // there, measured on the simulated sole. Then the step envelope's lateral successors onto and off
 // the block (0.25 m ahead, the longest stride with a height change, at every lateral separation of
-// the successor set), from standing and in the middle of a walk.
+// the successor set), and the turned ones at the extremes of lateral separation and turn, from
+// standing and in the middle of a walk.
 #include "safe_locomotion/planner/footstep_model.hpp"
 #include "walking_rig.hpp"
 
@@ -20,7 +21,7 @@ namespace {
 
 constexpr double kBlockHeight = 0.10;  // [m]
 
-scenario::Scenario blockScenario(double centre_x = 0.45) {
+scenario::Scenario blockScenario(double centre_x = 0.45, double length = 0.24) {
   scenario::Scenario scene = scenario::loadScenario("config/worlds/flat.yaml");
   scenario::Material block = scene.materials.at("floor");
   block.name = "block";
@@ -31,7 +32,7 @@ scenario::Scenario blockScenario(double centre_x = 0.45) {
   box.shape = scenario::Shape::kBox;
   // x from 0.33 to 0.57 m: the soles on it (x 0.45 +- 0.11) keep 1 cm from both edges, the soles
   // before and after it (x 0.2 and 0.7) 2 cm.
-  box.size = Eigen::Vector3d(0.24, 0.8, kBlockHeight);
+  box.size = Eigen::Vector3d(length, 0.8, kBlockHeight);
   box.pose.translation() = Eigen::Vector3d(centre_x, 0.0, kBlockHeight / 2);
   box.material = "block";
   box.fixed = true;
@@ -116,6 +117,104 @@ TEST_P(BlockSuccessors, LandOnAndOffTheBlockWithin2cm) {
 
 INSTANTIATE_TEST_SUITE_P(LateralSuccessors, BlockSuccessors,
                          ::testing::Combine(::testing::Values(0.16, 0.20, 0.24, 0.28), ::testing::Bool()));
+
+// A turned successor up onto the block or down off it: the left foot steps 0.25 m ahead of the
+// right (the longest stride with a height change) at the successor's separation and turn. Up: the
+// right then joins on the block at heading 0 and both step down straight. Down: both step up
+// straight, the left steps down turned, the right joins on the floor. The block's edges lie between
+// the soles (at least 7 mm from each: a 20 deg turned sole is 0.25 m long along x).
+struct TurnedStep {
+  double lateral;  // [m]
+  double turn;     // outward [rad]
+  bool up;
+  bool from_standing;
+};
+
+std::ostream& operator<<(std::ostream& out, const TurnedStep& t) {
+  return out << (t.up ? "up" : "down") << ", lateral " << t.lateral << " m, turn " << t.turn * 180 / M_PI << " deg, "
+             << (t.from_standing ? "from standing" : "mid-walk");
+}
+
+constexpr double kHalfLength = 0.11, kHalfWidth = 0.065;  // config/chidori_footsteps.yaml's sole [m]
+
+double halfExtentX(double yaw) { return kHalfLength * std::cos(yaw) + kHalfWidth * std::abs(std::sin(yaw)); }
+
+planner::FootPose2D pose2d(const Eigen::Isometry3d& sole) {
+  return {sole.translation().x(), sole.translation().y(), yawOf(sole)};
+}
+
+// The successor set's extremes of lateral separation and turn, where the envelope allows them.
+std::vector<TurnedStep> turnedSteps() {
+  const planner::FootstepModel model = planner::loadFootstepModel("config/chidori_footsteps.yaml");
+  std::vector<TurnedStep> steps;
+  for (const double lateral : {model.limits.min_lateral, 0.28})
+    for (const double turn : {-model.limits.max_turn_in, model.limits.max_turn_out})
+      for (const bool up : {true, false})
+        for (const bool from_standing : {true, false}) {
+          const planner::FootPose2D left{model.limits.max_stride_with_height, lateral, turn};
+          if (planner::withinStepLimits(model, {}, left, Leg::kLeft)) steps.push_back({lateral, turn, up, from_standing});
+        }
+  return steps;
+}
+
+class TurnedBlockSuccessors : public ::testing::TestWithParam<TurnedStep> {};
+
+TEST_P(TurnedBlockSuccessors, LandOnOrOffTheBlockWithin2cm) {
+  const TurnedStep t = GetParam();
+  const planner::FootstepModel model = planner::loadFootstepModel("config/chidori_footsteps.yaml");
+  const double stride = model.limits.max_stride_with_height, separation = model.nominal_separation;
+  const double approach = t.from_standing ? 0.0 : stride, right_y = -0.1, on = approach + stride;
+  std::vector<sc::Footstep> steps;
+  if (!t.from_standing) steps.push_back({sc::Leg::kRight, sole(approach, right_y)});
+  double block_start = 0.0, block_end = 0.0;
+  if (t.up) {
+    const Eigen::Isometry3d left_on = sole(on, right_y + t.lateral, kBlockHeight, t.turn);
+    const Eigen::Isometry3d right_on = sole(on + 0.05, right_y + t.lateral - separation, kBlockHeight);
+    const Eigen::Isometry3d left_off = sole(on + 0.05 + stride, right_y + t.lateral);
+    steps.insert(steps.end(), {{sc::Leg::kLeft, left_on}, {sc::Leg::kRight, right_on}, {sc::Leg::kLeft, left_off},
+                               {sc::Leg::kRight, sole(on + 0.05 + stride, right_y + t.lateral - separation)}});
+    block_start = 0.5 * (approach + kHalfLength + on - halfExtentX(t.turn));
+    block_end = 0.5 * (on + 0.05 + kHalfLength + on + 0.05 + stride - kHalfLength);
+  } else {
+    const Eigen::Isometry3d left_off = sole(on + stride, right_y + t.lateral, 0.0, t.turn);
+    steps.insert(steps.end(), {{sc::Leg::kLeft, sole(on, right_y + separation, kBlockHeight)},
+                               {sc::Leg::kRight, sole(on, right_y, kBlockHeight)},
+                               {sc::Leg::kLeft, left_off},
+                               {sc::Leg::kRight, sole(on + stride + 0.05, right_y + t.lateral - separation)}});
+    block_start = 0.5 * (approach + kHalfLength + on - kHalfLength);
+    block_end = 0.5 * (on + kHalfLength + on + stride - halfExtentX(t.turn));
+  }
+  // Every step inside the envelope; the soles on the block and off it clear of its edges by 7 mm.
+  for (std::size_t i = 1; i < steps.size(); ++i) {
+    const sc::Footstep& stance = steps[i - 1];
+    EXPECT_TRUE(planner::withinStepLimits(model, pose2d(stance.sole), pose2d(steps[i].sole), steps[i].leg)) << "step " << i;
+  }
+  for (const sc::Footstep& step : steps) {
+    const double x = step.sole.translation().x(), extent = halfExtentX(yawOf(step.sole));
+    const bool on_block = step.sole.translation().z() > 0.0;
+    if (on_block) EXPECT_TRUE(x - extent >= block_start + 0.007 && x + extent <= block_end - 0.007) << x;
+    else EXPECT_TRUE(x + extent <= block_start - 0.007 || x - extent >= block_end + 0.007) << x;
+  }
+  ASSERT_FALSE(HasFailure()) << "the trial's geometry";
+  WalkingRig rig(blockScenario(0.5 * (block_start + block_end), block_end - block_start));
+  ASSERT_TRUE(rig.standUp()) << "did not settle to standing";
+  const Eigen::Isometry3d odom_from_map = rig.odomFromMap();
+  for (sc::Footstep& step : steps) step.sole = odom_from_map * step.sole;
+  ASSERT_TRUE(rig.walk(steps)) << rig.lastOutcome().status.message << " at t=" << rig.sim().time();
+  ASSERT_EQ(rig.landings().size(), steps.size());
+  double worst = 0.0, worst_yaw = 0.0;
+  for (const Landing& l : rig.landings()) {
+    worst = std::max(worst, l.relativeError());
+    worst_yaw = std::max(worst_yaw, l.yawError());
+    EXPECT_LT(l.relativeError(), 0.02) << "step " << l.index << ": landed " << l.truth.translation().transpose()
+                                       << " planned " << l.planned.translation().transpose();
+    EXPECT_LT(l.yawError(), 3.0 * M_PI / 180) << "step " << l.index;
+  }
+  EXPECT_FALSE(rig.sim().fallen());
+  std::cout << t << ": worst landing " << worst * 1000 << " mm, " << worst_yaw * 180 / M_PI << " deg\n";
+}
+
+INSTANTIATE_TEST_SUITE_P(TurnedSuccessors, TurnedBlockSuccessors, ::testing::ValuesIn(turnedSteps()));
 
 }  // namespace
 }  // namespace safe_locomotion::walking_test
