@@ -12,7 +12,10 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdlib>
 #include <iostream>
+#include <set>
+#include <string>
 #include <tuple>
 #include <vector>
 
@@ -143,17 +146,26 @@ planner::FootPose2D pose2d(const Eigen::Isometry3d& sole) {
   return {sole.translation().x(), sole.translation().y(), yawOf(sole)};
 }
 
-// The successor set's extremes of lateral separation and turn, where the envelope allows them.
+// The successors at the longest stride with a height change (the only stride that puts one sole
+// on a block ahead and the other off it), turned: the extremes of lateral separation and turn;
+// WALKING_BLOCK_FULL=1 (scripts/soak) all of them.
 std::vector<TurnedStep> turnedSteps() {
   const planner::FootstepModel model = planner::loadFootstepModel("config/chidori_footsteps.yaml");
+  const char* full_env = std::getenv("WALKING_BLOCK_FULL");
+  const bool full = full_env && std::string(full_env) == "1";
+  std::set<double> laterals, turns;
+  for (const planner::StepOffset& s : model.successors) {
+    laterals.insert(s.lateral);
+    turns.insert(s.turn);
+  }
   std::vector<TurnedStep> steps;
-  for (const double lateral : {model.limits.min_lateral, 0.28})
-    for (const double turn : {-model.limits.max_turn_in, model.limits.max_turn_out})
-      for (const bool up : {true, false})
-        for (const bool from_standing : {true, false}) {
-          const planner::FootPose2D left{model.limits.max_stride_with_height, lateral, turn};
-          if (planner::withinStepLimits(model, {}, left, Leg::kLeft)) steps.push_back({lateral, turn, up, from_standing});
-        }
+  for (const planner::StepOffset& s : model.successors) {
+    const bool extreme = (s.lateral == *laterals.begin() || s.lateral == *laterals.rbegin()) &&
+                         (s.turn == *turns.begin() || s.turn == *turns.rbegin());
+    if (std::abs(s.dx - model.limits.max_stride_with_height) > 1e-9 || s.turn == 0.0 || !(full || extreme)) continue;
+    for (const bool up : {true, false})
+      for (const bool from_standing : {true, false}) steps.push_back({s.lateral, s.turn, up, from_standing});
+  }
   return steps;
 }
 
