@@ -3,6 +3,7 @@ add_library(${PROJECT_NAME}_sim_ros
   src/ros/balancer_ros.cpp
   src/ros/chidori_sim_ros.cpp
   src/ros/controller_host_ros.cpp
+  src/ros/publish_queue.cpp
 )
 add_dependencies(${PROJECT_NAME}_sim_ros ${${PROJECT_NAME}_EXPORTED_TARGETS} ${catkin_EXPORTED_TARGETS})
 target_link_libraries(${PROJECT_NAME}_sim_ros ${PROJECT_NAME}_sim ${PROJECT_NAME}_control ${catkin_LIBRARIES})
@@ -11,6 +12,8 @@ add_executable(chidori_sim src/nodes/chidori_sim_node.cpp)
 target_link_libraries(chidori_sim ${PROJECT_NAME}_sim_ros ${catkin_LIBRARIES})
 
 if(CATKIN_ENABLE_TESTING)
+  # The stepping loop's publishing thread, without ROS.
+  catkin_add_gtest(test_publish_queue test/ros/test_publish_queue.cpp src/ros/publish_queue.cpp)
   add_rostest_gtest(test_chidori_sim_node test/ros/chidori_sim.test test/ros/test_chidori_sim_node.cpp)
   target_link_libraries(test_chidori_sim_node ${catkin_LIBRARIES})
   add_dependencies(test_chidori_sim_node chidori_sim ${${PROJECT_NAME}_EXPORTED_TARGETS})

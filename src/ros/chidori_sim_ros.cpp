@@ -6,6 +6,7 @@
 
 #include <geometry_msgs/TransformStamped.h>
 #include <geometry_msgs/WrenchStamped.h>
+#include <ros/callback_queue.h>
 #include <rosgraph_msgs/Clock.h>
 #include <safe_locomotion/BodyContactArray.h>
 #include <safe_locomotion/Status.h>
@@ -80,6 +81,7 @@ ChidoriSimRos::ChidoriSimRos(ros::NodeHandle nh, ros::NodeHandle private_nh)
     robot_ = std::make_unique<sim::SimulatedRobot>(*sim_, [this] { host_->tick(); });
     host_ = std::make_unique<ControllerHostRos>(nh_, private_nh_, description_, *robot_, sim_->config().time_step);
     if (!host_->configured()) return;
+    host_->publishThrough(&publish_queue_);
     // The localisation prior: the simulator's soles when the controller starts.
     host_->host().setInitialSoles([this] {
       return std::array<Eigen::Isometry3d, 2>{sim_->linkPose(description_.forceSensor(Leg::kLeft).sole_frame),
@@ -167,7 +169,9 @@ void ChidoriSimRos::advertise() {
   body_contact_pub_ = nh_.advertise<BodyContactArray>("body_contacts", 10);
   for (const sim::ForceSensorConfig& fs : sim_->config().robot.force_sensors) {
     wrench_pubs_.push_back(sensor(geometry_msgs::WrenchStamped(), fs.name, 10));
+    wrench_frames_.push_back(fs.frame);
   }
+  imu_frame_ = sim_->config().robot.imu_frame;
   for (const sim::CameraConfig& c : sim_->config().robot.cameras) {
     CameraPublishers p;
     p.rgb = sensor(sensor_msgs::Image(), c.name + "/rgb/image_raw", 2);
@@ -198,8 +202,9 @@ void ChidoriSimRos::publishStaticTransforms() {
 void ChidoriSimRos::run() {
   pace_wall_start_ = ros::WallTime::now();
   pace_sim_start_ = sim_->time();
+  ros::CallbackQueue& callbacks = *ros::getGlobalCallbackQueue();
   while (ros::ok()) {
-    ros::spinOnce();
+    if (!callbacks.isEmpty()) ros::spinOnce();  // most steps have no callback: no thread-local look-up
     if (host_) host_->spinOnce();  // goals and cancels also while paused or waiting for the pace
     if (paused_) {
       ros::WallDuration(0.001).sleep();
@@ -265,21 +270,28 @@ void ChidoriSimRos::stepOnce() {
 }
 
 void ChidoriSimRos::publishClock() {
-  rosgraph_msgs::Clock clock;
-  clock.clock = ros::Time(sim_->time());
-  clock_pub_.publish(clock);
+  const ros::Time now(sim_->time());
+  publish_queue_.post([this, now] {
+    rosgraph_msgs::Clock clock;
+    clock.clock = now;
+    clock_pub_.publish(clock);
+  });
 }
 
 void ChidoriSimRos::publishState() {
   const ros::Time stamp(sim_->time());
   const sim::RobotModel& model = sim_->model();
   const sim::RobotState& state = sim_->state();
-  sensor_msgs::JointState joints;
-  joints.header.stamp = stamp;
-  joints.name = model.dofNames();
-  joints.position.assign(state.q.data(), state.q.data() + state.q.size());
-  joints.velocity.assign(state.dq.data(), state.dq.data() + state.dq.size());
-  joint_state_pub_.publish(joints);
+  std::vector<double> position(state.q.data(), state.q.data() + state.q.size());
+  std::vector<double> velocity(state.dq.data(), state.dq.data() + state.dq.size());
+  publish_queue_.post([this, &model, stamp, position = std::move(position), velocity = std::move(velocity)] {
+    sensor_msgs::JointState joints;
+    joints.header.stamp = stamp;
+    joints.name = model.dofNames();
+    joints.position = position;
+    joints.velocity = velocity;
+    joint_state_pub_.publish(joints);
+  });
 
   // With a hosted controller, odom -> base_link is its estimate and map -> odom the perfect
   // localisation that puts the feet where the simulator has them (footsteps are placed against the
@@ -288,13 +300,17 @@ void ChidoriSimRos::publishState() {
   const std::string& base = description_.hardware.root_link;
   const Eigen::Isometry3d truth = sim_->linkPose(base);
   if (!host_) {
-    tf_broadcaster_.sendTransform(transformMsg(truth, odom_frame_, base, stamp));
+    publish_queue_.post([this, &base, truth, stamp] {
+      tf_broadcaster_.sendTransform(transformMsg(truth, odom_frame_, base, stamp));
+    });
   } else if (host_->host().estimate().valid) {
     const auto& estimate = host_->host().estimate();
     const Eigen::Isometry3d left = sim_->linkPose(description_.forceSensor(Leg::kLeft).sole_frame);
     const Eigen::Isometry3d right = sim_->linkPose(description_.forceSensor(Leg::kRight).sole_frame);
-    tf_broadcaster_.sendTransform(transformMsg(
-        midFootFrame(left, right) * midFootFrame(estimate.sole[0], estimate.sole[1]).inverse(), map_frame_, odom_frame_, stamp));
+    const Eigen::Isometry3d map_to_odom = midFootFrame(left, right) * midFootFrame(estimate.sole[0], estimate.sole[1]).inverse();
+    publish_queue_.post([this, map_to_odom, stamp] {
+      tf_broadcaster_.sendTransform(transformMsg(map_to_odom, map_frame_, odom_frame_, stamp));
+    });
   }
 }
 
@@ -307,22 +323,25 @@ void ChidoriSimRos::publishSensors() {
     // A sensor in a dropout sends nothing: its stamp does not advance.
     if (i < state.wrench_time.size() && state.wrench_time[i] <= published_wrench_time_[i]) continue;
     published_wrench_time_[i] = i < state.wrench_time.size() ? state.wrench_time[i] : sim_->time();
-    if (i >= wrench_listened_.size() || !wrench_listened_[i]) continue;
-    geometry_msgs::WrenchStamped w;
-    w.header.stamp = ros::Time(published_wrench_time_[i]);
-    w.header.frame_id = sensors[i].frame;
-    w.wrench.force.x = state.wrenches[i].force.x();
-    w.wrench.force.y = state.wrenches[i].force.y();
-    w.wrench.force.z = state.wrenches[i].force.z();
-    w.wrench.torque.x = state.wrenches[i].torque.x();
-    w.wrench.torque.y = state.wrenches[i].torque.y();
-    w.wrench.torque.z = state.wrenches[i].torque.z();
-    wrench_pubs_[i].publish(w);
+    if (i >= wrench_listened_.size() || !wrench_listened_[i] || i >= wrench_frames_.size()) continue;
+    const ros::Time wrench_stamp(published_wrench_time_[i]);
+    const sim::Wrench wrench = state.wrenches[i];
+    publish_queue_.post([this, i, wrench_stamp, wrench] {
+      geometry_msgs::WrenchStamped w;
+      w.header.stamp = wrench_stamp;
+      w.header.frame_id = wrench_frames_[i];
+      w.wrench.force.x = wrench.force.x();
+      w.wrench.force.y = wrench.force.y();
+      w.wrench.force.z = wrench.force.z();
+      w.wrench.torque.x = wrench.torque.x();
+      w.wrench.torque.y = wrench.torque.y();
+      w.wrench.torque.z = wrench.torque.z();
+      wrench_pubs_[i].publish(w);
+    });
   }
   if (!imu_listened_) return;
   sensor_msgs::Imu imu;
   imu.header.stamp = stamp;
-  imu.header.frame_id = sim_->config().robot.imu_frame;
   imu.orientation = tf2::toMsg(state.imu.orientation);
   imu.angular_velocity.x = state.imu.angular_velocity.x();
   imu.angular_velocity.y = state.imu.angular_velocity.y();
@@ -337,7 +356,10 @@ void ChidoriSimRos::publishSensors() {
     imu.linear_acceleration_covariance[4 * i] = accel_var;
     imu.orientation_covariance[4 * i] = 1e-6;  // ground truth
   }
-  imu_pub_.publish(imu);
+  publish_queue_.post([this, imu]() mutable {
+    imu.header.frame_id = imu_frame_;
+    imu_pub_.publish(imu);
+  });
 }
 
 void ChidoriSimRos::publishBodyContacts() {
@@ -475,6 +497,7 @@ bool ChidoriSimRos::onReset(ResetSimulation::Request& request, ResetSimulation::
   rate_sim_ = sim_->time();
   publishClock();
   publishState();
+  publish_queue_.flush();
   response.status = status(Status::OK, "world '" + sim_->scenario().name + "' loaded, seed " + std::to_string(seed));
   return true;
 }
@@ -500,6 +523,7 @@ bool ChidoriSimRos::onStep(StepSimulation::Request& request, StepSimulation::Res
       }
       for (std::uint32_t i = 0; i < request.steps; ++i) stepOnce();
       publishClock();
+      publish_queue_.flush();  // the reply after the steps' messages, as when they left from here
       response.status = status(Status::OK, "stepped " + std::to_string(request.steps));
       break;
     default:

@@ -179,13 +179,15 @@ void ControllerHostRos::answerOutcomes() {
   while (std::optional<control::WalkOutcome> o = host_->takeOutcome()) {
     const auto it = goals_.find(o->goal);
     if (it == goals_.end()) continue;  // not an action goal
+    if (publish_queue_) publish_queue_->flush();
     answer(it->second, o->status.code, o->status.message, o->steps_completed, o->soles);
     goals_.erase(it);
   }
 }
 
 void ControllerHostRos::spinOnce() {
-  queue_.callAvailable();
+  // Most ticks have no callback: isEmpty() is a lock, callAvailable() a thread-local look-up more.
+  if (!queue_.isEmpty()) queue_.callAvailable();
   answerOutcomes();
 }
 
@@ -205,6 +207,7 @@ void ControllerHostRos::afterTick() {
   const auto it = goals_.find(walking);
   if (it != goals_.end()) {
     const std::vector<control::StepResult>& results = host_->controller().stepResults();
+    if (publish_queue_ && feedback_sent_ < results.size()) publish_queue_->flush();
     while (feedback_sent_ < results.size()) {
       ExecuteFootstepsFeedback feedback;
       const control::StepResult& r = results[feedback_sent_++];
@@ -249,13 +252,22 @@ void ControllerHostRos::onStance(const StanceCommand::ConstPtr& message) {
 
 void ControllerHostRos::publishTransforms() {
   if (!host_->estimate().valid || !std::isfinite(host_->measured().time)) return;
-  geometry_msgs::TransformStamped t = tf2::eigenToTransform(host_->estimate().base);
   // Stamped with the sample it was estimated from: ros::Time::now() follows /clock, which can lag
   // the robot's own time and would repeat stamps.
-  t.header.stamp = ros::Time(host_->measured().time);
-  t.header.frame_id = odom_frame_;
-  t.child_frame_id = base_frame_;
-  tf_broadcaster_.sendTransform(t);
+  const ros::Time stamp(host_->measured().time);
+  const Eigen::Isometry3d base = host_->estimate().base;
+  const auto send = [this, stamp, base] {
+    geometry_msgs::TransformStamped t = tf2::eigenToTransform(base);
+    t.header.stamp = stamp;
+    t.header.frame_id = odom_frame_;
+    t.child_frame_id = base_frame_;
+    tf_broadcaster_.sendTransform(t);
+  };
+  if (publish_queue_) {
+    publish_queue_->post(send);
+  } else {
+    send();
+  }
 }
 
 void ControllerHostRos::publishBalance() {

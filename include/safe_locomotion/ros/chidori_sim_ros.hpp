@@ -8,6 +8,7 @@
 
 #include "safe_locomotion/robot/robot_description.hpp"
 #include "safe_locomotion/ros/controller_host_ros.hpp"
+#include "safe_locomotion/ros/publish_queue.hpp"
 #include "safe_locomotion/sim/simulated_robot.hpp"
 #include "safe_locomotion/sim/simulator.hpp"
 
@@ -82,6 +83,8 @@ class ChidoriSimRos {
   bool contacts_published_{false};             ///< the last body_contacts message had contacts
   std::uint64_t published_onsets_{0};          ///< Simulator::bodyContactOnsets() at the last message
   std::vector<ros::Publisher> wrench_pubs_;
+  std::vector<std::string> wrench_frames_;  ///< per F/T topic, its frame_id
+  std::string imu_frame_;
   struct CameraPublishers {
     ros::Publisher rgb, depth, label, rgb_info, depth_info;
   };
@@ -101,6 +104,10 @@ class ChidoriSimRos {
   // Pacing: wall time and simulated time when pacing (re)started.
   ros::WallTime pace_wall_start_;
   double pace_sim_start_{0.0};
+
+  // The periodic messages (/clock, joint_states, tf, F/T, IMU) leave from here; last, so that it has
+  // published what it holds before the publishers and the host go.
+  PublishQueue publish_queue_;
 };
 
 }  // namespace safe_locomotion

@@ -18,6 +18,7 @@
 
 #include "safe_locomotion/control/controller_host.hpp"
 #include "safe_locomotion/ros/balancer_ros.hpp"
+#include "safe_locomotion/ros/publish_queue.hpp"
 
 #include <actionlib/server/action_server.h>
 #include <ros/callback_queue.h>
@@ -52,6 +53,10 @@ class ControllerHostRos {
   /// The action's and stance topic's callbacks and the goal outcomes (call it while the robot is not
   /// ticking, e.g. while the simulation is paused).
   void spinOnce();
+
+  /// The driver's publishing thread for the 100 Hz tf (none: published from the caller's thread);
+  /// it is flushed before a goal's feedback or result, which then follow the tf they were based on.
+  void publishThrough(PublishQueue* queue) { publish_queue_ = queue; }
 
   const std::string& odomFrame() const { return odom_frame_; }
   const std::string& baseFrame() const { return base_frame_; }
@@ -100,6 +105,7 @@ class ControllerHostRos {
   ros::Subscriber stance_sub_;
   ros::Publisher zmp_pub_, polygon_pub_;
   std::unique_ptr<BalancerRos> balancer_;  ///< the ascertainment balancer's topics
+  PublishQueue* publish_queue_{nullptr};
 };
 
 }  // namespace safe_locomotion
