@@ -3,6 +3,7 @@
 #include "safe_locomotion/control/support_polygon.hpp"
 
 #include <cmath>
+#include <utility>
 
 namespace safe_locomotion::control {
 
@@ -40,6 +41,7 @@ BalanceState evaluateBalance(const std::array<FootWrench, 2>& feet, const Balanc
     }
   }
   std::vector<Eigen::Vector2d> corners;
+  corners.reserve(8);  // both soles' corners: one allocation a tick, not four
   Eigen::Vector3d weighted = Eigen::Vector3d::Zero();
   for (std::size_t j = 0; j < 2; ++j) {
     state.feet[j] = footZmp(feet[j], parameters);
@@ -54,7 +56,7 @@ BalanceState evaluateBalance(const std::array<FootWrench, 2>& feet, const Balanc
   }
   state.valid = true;
   state.zmp = weighted / state.total_normal_force;
-  state.support_polygon = convexHull(corners);
+  state.support_polygon = convexHull(std::move(corners));
   state.margin = signedDistance(state.support_polygon, state.zmp.head<2>());
   return state;
 }

@@ -246,6 +246,30 @@ TEST(LegKinematics, ChainPoseHasTheSameNumbersAsEigensAngleAxisTurns) {
   }
 }
 
+TEST(LegKinematics, RememberedSolesBelongToTheirLegAndJoints) {
+  // Both legs, a leg with one offset changed by an ulp, and joints repeated, changed by an ulp and
+  // asked again after more than the remembered number of others: every answer is the chain's.
+  const sc::LegGeometry left = sc::defaultLegGeometry(sc::Leg::kLeft);
+  const sc::LegGeometry right = sc::defaultLegGeometry(sc::Leg::kRight);
+  sc::LegGeometry shifted = left;
+  shifted.shank.z() = std::nextafter(shifted.shank.z(), 0.0);
+  std::srand(5);
+  std::vector<sc::LegJoints> asked;
+  for (int trial = 0; trial < 300; ++trial) {
+    sc::LegJoints q = 1.5 * sc::LegJoints::Random();
+    if (trial % 3 == 1) q = asked.back();
+    const std::size_t back = static_cast<std::size_t>(trial % 11);  // up to 10 questions ago
+    if (trial % 7 == 2 && asked.size() > back) q = asked[asked.size() - 1 - back];
+    if (trial % 5 == 3) q(4) = std::nextafter(asked.back()(4), 10.0);
+    for (const sc::LegGeometry* g : std::array<const sc::LegGeometry*, 3>{&left, &right, &shifted}) {
+      const Eigen::Isometry3d expected = sc::legChainPose(*g, q).sole;
+      const Eigen::Isometry3d got = sc::legForwardKinematics(*g, q);
+      ASSERT_TRUE((got.matrix().array() == expected.matrix().array()).all()) << trial << ": " << describe(q);
+    }
+    asked.push_back(q);
+  }
+}
+
 int main(int argc, char** argv) {
   testing::InitGoogleTest(&argc, argv);
   return RUN_ALL_TESTS();
