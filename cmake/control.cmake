@@ -15,6 +15,7 @@ add_library(${PROJECT_NAME}_control
   src/control/gait_plan.cpp
   src/control/landing_feedback.cpp
   src/control/leg_geometry.cpp
+  src/control/leg_joint_trig.cpp
   src/control/leg_kinematics.cpp
   src/control/preview_controller.cpp
   src/control/reference_force_updater.cpp

@@ -1,5 +1,6 @@
 #include "safe_locomotion/control/body_mass_model.hpp"
 
+#include "safe_locomotion/control/leg_joint_trig.hpp"
 #include "safe_locomotion/control/unit_axis_rotation.hpp"
 
 #include <atomic>
@@ -98,6 +99,8 @@ Eigen::Vector3d BodyMassModel::computeCogInWaist(const std::array<LegJoints, 2>&
   std::vector<Eigen::Isometry3d> heap;
   if (moving_frames_ > kStackFrames) heap.resize(static_cast<std::size_t>(moving_frames_));
   Eigen::Isometry3d* pose = heap.empty() ? stack.data() : heap.data();
+  // The legs' forward kinematics turned by the same angles (the measured and the solved joints).
+  const std::array<LegJointTrig, 2> trig{legJointTrig(q[0]), legJointTrig(q[1])};
   Eigen::Vector3d weighted = Eigen::Vector3d::Zero();
   for (std::size_t i = 0; i < frames_.size(); ++i) {
     const Frame& f = frames_[i];
@@ -117,7 +120,9 @@ Eigen::Vector3d BodyMassModel::computeCogInWaist(const std::array<LegJoints, 2>&
     }
     if (f.leg >= 0) {
       if (f.principal >= 0) {
-        rotateAboutUnitAxis(t.linear(), f.principal, q[f.leg][f.joint]);
+        const LegJointTrig& leg = trig[static_cast<std::size_t>(f.leg)];
+        const auto joint = static_cast<std::size_t>(f.joint);
+        rotateAboutUnitAxis(t.linear(), f.principal, leg.sin[joint], leg.cos[joint]);
       } else {
         t.rotate(Eigen::AngleAxisd(q[f.leg][f.joint], f.axis));
       }

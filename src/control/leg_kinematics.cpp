@@ -1,5 +1,6 @@
 #include "safe_locomotion/control/leg_kinematics.hpp"
 
+#include "safe_locomotion/control/leg_joint_trig.hpp"
 #include "safe_locomotion/control/unit_axis_rotation.hpp"
 
 #include <Eigen/Cholesky>
@@ -65,13 +66,14 @@ const char* toString(IkStatus status) {
 
 LegChainPose legChainPose(const LegGeometry& geometry, const LegJoints& q) {
   const auto offset = offsets(geometry);
+  const LegJointTrig trig = legJointTrig(q);  // the mass model turns by the same angles
   LegChainPose pose;
   Eigen::Isometry3d frame = Eigen::Isometry3d::Identity();
-  for (int i = 0; i < kLegJoints; ++i) {
-    frame.translate(offset[static_cast<std::size_t>(i)]);
-    pose.joint_position[static_cast<std::size_t>(i)] = frame.translation();
-    pose.joint_axis[static_cast<std::size_t>(i)] = frame.linear() * jointAxes()[static_cast<std::size_t>(i)];
-    rotateAboutUnitAxis(frame.linear(), kJointAxisIndex[static_cast<std::size_t>(i)], q(i));
+  for (std::size_t i = 0; i < static_cast<std::size_t>(kLegJoints); ++i) {
+    frame.translate(offset[i]);
+    pose.joint_position[i] = frame.translation();
+    pose.joint_axis[i] = frame.linear() * jointAxes()[i];
+    rotateAboutUnitAxis(frame.linear(), kJointAxisIndex[i], trig.sin[i], trig.cos[i]);
   }
   frame.translate(offset[kLegJoints]);
   pose.sole = frame;

@@ -1,5 +1,6 @@
 // Leg forward / inverse kinematics: round trips over the workspace, unreachable poses, joint limits.
 #include "safe_locomotion/control/leg_geometry.hpp"
+#include "safe_locomotion/control/leg_joint_trig.hpp"
 #include "safe_locomotion/control/leg_kinematics.hpp"
 
 #include <gtest/gtest.h>
@@ -265,6 +266,24 @@ TEST(LegKinematics, RememberedSolesBelongToTheirLegAndJoints) {
       const Eigen::Isometry3d expected = sc::legChainPose(*g, q).sole;
       const Eigen::Isometry3d got = sc::legForwardKinematics(*g, q);
       ASSERT_TRUE((got.matrix().array() == expected.matrix().array()).all()) << trial << ": " << describe(q);
+    }
+    asked.push_back(q);
+  }
+}
+
+TEST(LegKinematics, JointTrigIsStdSinAndCosOfTheAskedAngles) {
+  // Angles repeated, changed by an ulp and asked again after more than the remembered number.
+  std::srand(9);
+  std::vector<sc::LegJoints> asked;
+  for (int trial = 0; trial < 300; ++trial) {
+    sc::LegJoints q = 3.2 * sc::LegJoints::Random();
+    const std::size_t back = static_cast<std::size_t>(trial % 13);
+    if (trial % 3 == 1 && asked.size() > back) q = asked[asked.size() - 1 - back];
+    if (trial % 5 == 3) q(trial % 6) = std::nextafter(asked.back()(trial % 6), -10.0);
+    const sc::LegJointTrig trig = sc::legJointTrig(q);
+    for (int i = 0; i < sc::kLegJoints; ++i) {
+      ASSERT_EQ(trig.sin[static_cast<std::size_t>(i)], std::sin(q(i))) << trial << ": " << describe(q);
+      ASSERT_EQ(trig.cos[static_cast<std::size_t>(i)], std::cos(q(i))) << trial << ": " << describe(q);
     }
     asked.push_back(q);
   }

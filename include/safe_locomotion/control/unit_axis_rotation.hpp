@@ -14,15 +14,10 @@ inline int unitAxisIndex(const Eigen::Vector3d& axis) {
   return -1;
 }
 
-/// linear = linear * AngleAxisd(angle, Unit(k)).toRotationMatrix(), the same numbers bit for bit:
-/// Eigen's coefficients (the axis's own diagonal entry is (1 - c) + c, as Eigen rounds it) without
-/// the products with its exact zeros, so every column is a sum of at most two products, which rounds
-/// the same in any order. (Only the sign of an exactly zero entry may differ.) 15 multiplications
-/// instead of 27, and no matrix built: the leg chains turn about such axes several times a tick.
+/// The turn below from the angle's sine `s` and cosine `c` (std::sin, std::cos of it), when they
+/// are known already.
 template <typename Linear>
-void rotateAboutUnitAxis(Linear&& linear, int k, double angle) {
-  const double s = std::sin(angle);
-  const double c = std::cos(angle);
+void rotateAboutUnitAxis(Linear&& linear, int k, double s, double c) {
   const int i = (k + 1) % 3;
   const int j = (k + 2) % 3;
   const Eigen::Vector3d li = linear.col(i);
@@ -30,6 +25,16 @@ void rotateAboutUnitAxis(Linear&& linear, int k, double angle) {
   linear.col(i) = li * c + lj * s;
   linear.col(j) = lj * c - li * s;
   linear.col(k) *= (1.0 - c) + c;
+}
+
+/// linear = linear * AngleAxisd(angle, Unit(k)).toRotationMatrix(), the same numbers bit for bit:
+/// Eigen's coefficients (the axis's own diagonal entry is (1 - c) + c, as Eigen rounds it) without
+/// the products with its exact zeros, so every column is a sum of at most two products, which rounds
+/// the same in any order. (Only the sign of an exactly zero entry may differ.) 15 multiplications
+/// instead of 27, and no matrix built: the leg chains turn about such axes several times a tick.
+template <typename Linear>
+void rotateAboutUnitAxis(Linear&& linear, int k, double angle) {
+  rotateAboutUnitAxis(linear, k, std::sin(angle), std::cos(angle));
 }
 
 }  // namespace safe_locomotion::control
