@@ -45,17 +45,23 @@ std::uint64_t PublishQueue::finished() const {
 
 void PublishQueue::run() {
   std::vector<std::function<void()>> batch;
+  bool busy = false;  // the last period had jobs: the next one is awaited on the timer, not on a post
   std::unique_lock<std::mutex> lock(mutex_);
   while (true) {
     if (queue_.empty()) {
       if (stop_) return;
-      idle_ = true;
-      wake_.wait(lock, [&] { return !queue_.empty() || stop_; });  // a flush waits only for queued jobs
-      idle_ = false;
-      // Let the batch fill: one wake-up per period, however many messages come in it.
+      if (!busy) {
+        idle_ = true;
+        wake_.wait(lock, [&] { return !queue_.empty() || stop_; });  // a flush waits only for queued jobs
+        idle_ = false;
+      }
+      busy = false;
+      // Let the batch fill: one batch per period, however many messages come in it; while they keep
+      // coming the worker wakes on its timer and a post makes no system call.
       wake_.wait_for(lock, batch_period_, [&] { return stop_ || flushing_; });
       continue;
     }
+    busy = true;
     batch.swap(queue_);  // both keep their capacity: no allocation once warm
     lock.unlock();
     for (std::function<void()>& job : batch) {

@@ -1,9 +1,10 @@
 // Publishes a driver loop's messages from a thread of its own (ROS-free: a job is any callable).
 // roscpp writes a wake-up pipe for every serialized message it queues and wakes the thread of every
 // intra-process subscriber; at full simulation speed (~10 000 messages a wall second) those system
-// calls were ~6 % of chidori_sim's stepping thread. Here posting is a queue push; the worker is
-// woken at most once per batch period (a message waits that long at most) and runs the jobs in the
-// order they were posted; flush() waits until every job posted before it has run.
+// calls were ~6 % of chidori_sim's stepping thread. Here posting is a queue push; the worker runs
+// the jobs in the order they were posted, a batch per period (a message waits that long at most),
+// on its own timer while jobs keep coming (no wake-up from the poster then) and woken by the first
+// post after an idle period; flush() waits until every job posted before it has run.
 #pragma once
 
 #include <chrono>
