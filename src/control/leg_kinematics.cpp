@@ -1,11 +1,13 @@
 #include "safe_locomotion/control/leg_kinematics.hpp"
 
+#include "safe_locomotion/control/leg_joint_trig.hpp"
 #include "safe_locomotion/control/unit_axis_rotation.hpp"
 
 #include <Eigen/Cholesky>
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <sstream>
 
 namespace safe_locomotion::control {
@@ -64,13 +66,14 @@ const char* toString(IkStatus status) {
 
 LegChainPose legChainPose(const LegGeometry& geometry, const LegJoints& q) {
   const auto offset = offsets(geometry);
+  const LegJointTrig trig = legJointTrig(q);  // the mass model turns by the same angles
   LegChainPose pose;
   Eigen::Isometry3d frame = Eigen::Isometry3d::Identity();
-  for (int i = 0; i < kLegJoints; ++i) {
-    frame.translate(offset[static_cast<std::size_t>(i)]);
-    pose.joint_position[static_cast<std::size_t>(i)] = frame.translation();
-    pose.joint_axis[static_cast<std::size_t>(i)] = frame.linear() * jointAxes()[static_cast<std::size_t>(i)];
-    rotateAboutUnitAxis(frame.linear(), kJointAxisIndex[static_cast<std::size_t>(i)], q(i));
+  for (std::size_t i = 0; i < static_cast<std::size_t>(kLegJoints); ++i) {
+    frame.translate(offset[i]);
+    pose.joint_position[i] = frame.translation();
+    pose.joint_axis[i] = frame.linear() * jointAxes()[i];
+    rotateAboutUnitAxis(frame.linear(), kJointAxisIndex[i], trig.sin[i], trig.cos[i]);
   }
   frame.translate(offset[kLegJoints]);
   pose.sole = frame;
@@ -78,7 +81,32 @@ LegChainPose legChainPose(const LegGeometry& geometry, const LegJoints& q) {
 }
 
 Eigen::Isometry3d legForwardKinematics(const LegGeometry& geometry, const LegJoints& q) {
-  return legChainPose(geometry, q).sole;
+  // A control tick asks again for the same legs and joints: the measured joints (state estimate,
+  // measured COM, landing feedback) and every IK's seed (the previous solve's answer, whose sole
+  // it computed last). Per thread, so concurrent callers share nothing; keyed by the bits of the
+  // joints and of the geometry's offsets (the chain gives the same bits for the same bits).
+  struct Answer {
+    bool valid{false};
+    LegJoints q;
+    std::array<Eigen::Vector3d, kLegJoints + 1> offsets;
+    Eigen::Isometry3d sole;
+  };
+  constexpr std::size_t kAnswers = 8;  // one tick's new poses: 2 measured, 2 per IK round and leg
+  thread_local std::array<Answer, kAnswers> answers;
+  thread_local std::size_t next = 0;
+  const auto offset = offsets(geometry);
+  for (const Answer& a : answers) {
+    if (a.valid && std::memcmp(a.q.data(), q.data(), sizeof(double) * kLegJoints) == 0 &&
+        std::memcmp(a.offsets.data(), offset.data(), sizeof(offset)) == 0)
+      return a.sole;
+  }
+  Answer& a = answers[next];
+  next = (next + 1) % kAnswers;
+  a.sole = legChainPose(geometry, q).sole;
+  a.q = q;
+  a.offsets = offset;
+  a.valid = true;
+  return a.sole;
 }
 
 Eigen::Matrix<double, 6, 6> legJacobian(const LegGeometry& geometry, const LegJoints& q) {

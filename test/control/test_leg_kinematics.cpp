@@ -1,5 +1,6 @@
 // Leg forward / inverse kinematics: round trips over the workspace, unreachable poses, joint limits.
 #include "safe_locomotion/control/leg_geometry.hpp"
+#include "safe_locomotion/control/leg_joint_trig.hpp"
 #include "safe_locomotion/control/leg_kinematics.hpp"
 
 #include <gtest/gtest.h>
@@ -243,6 +244,48 @@ TEST(LegKinematics, ChainPoseHasTheSameNumbersAsEigensAngleAxisTurns) {
       ASSERT_EQ(got.joint_position[i], expected.joint_position[i]) << describe(q);
       ASSERT_EQ(got.joint_axis[i], expected.joint_axis[i]) << describe(q);
     }
+  }
+}
+
+TEST(LegKinematics, RememberedSolesBelongToTheirLegAndJoints) {
+  // Both legs, a leg with one offset changed by an ulp, and joints repeated, changed by an ulp and
+  // asked again after more than the remembered number of others: every answer is the chain's.
+  const sc::LegGeometry left = sc::defaultLegGeometry(sc::Leg::kLeft);
+  const sc::LegGeometry right = sc::defaultLegGeometry(sc::Leg::kRight);
+  sc::LegGeometry shifted = left;
+  shifted.shank.z() = std::nextafter(shifted.shank.z(), 0.0);
+  std::srand(5);
+  std::vector<sc::LegJoints> asked;
+  for (int trial = 0; trial < 300; ++trial) {
+    sc::LegJoints q = 1.5 * sc::LegJoints::Random();
+    if (trial % 3 == 1) q = asked.back();
+    const std::size_t back = static_cast<std::size_t>(trial % 11);  // up to 10 questions ago
+    if (trial % 7 == 2 && asked.size() > back) q = asked[asked.size() - 1 - back];
+    if (trial % 5 == 3) q(4) = std::nextafter(asked.back()(4), 10.0);
+    for (const sc::LegGeometry* g : std::array<const sc::LegGeometry*, 3>{&left, &right, &shifted}) {
+      const Eigen::Isometry3d expected = sc::legChainPose(*g, q).sole;
+      const Eigen::Isometry3d got = sc::legForwardKinematics(*g, q);
+      ASSERT_TRUE((got.matrix().array() == expected.matrix().array()).all()) << trial << ": " << describe(q);
+    }
+    asked.push_back(q);
+  }
+}
+
+TEST(LegKinematics, JointTrigIsStdSinAndCosOfTheAskedAngles) {
+  // Angles repeated, changed by an ulp and asked again after more than the remembered number.
+  std::srand(9);
+  std::vector<sc::LegJoints> asked;
+  for (int trial = 0; trial < 300; ++trial) {
+    sc::LegJoints q = 3.2 * sc::LegJoints::Random();
+    const std::size_t back = static_cast<std::size_t>(trial % 13);
+    if (trial % 3 == 1 && asked.size() > back) q = asked[asked.size() - 1 - back];
+    if (trial % 5 == 3) q(trial % 6) = std::nextafter(asked.back()(trial % 6), -10.0);
+    const sc::LegJointTrig trig = sc::legJointTrig(q);
+    for (int i = 0; i < sc::kLegJoints; ++i) {
+      ASSERT_EQ(trig.sin[static_cast<std::size_t>(i)], std::sin(q(i))) << trial << ": " << describe(q);
+      ASSERT_EQ(trig.cos[static_cast<std::size_t>(i)], std::cos(q(i))) << trial << ": " << describe(q);
+    }
+    asked.push_back(q);
   }
 }
 
