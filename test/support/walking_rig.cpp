@@ -106,6 +106,16 @@ bool WalkingRig::walk(const std::vector<sc::Footstep>& steps, double timeout, co
   return ran && outcome_.status.isOk();
 }
 
+double Landing::relativeError() const {
+  const auto level = [](const Eigen::Isometry3d& sole) {
+    Eigen::Isometry3d frame(Eigen::AngleAxisd(yawOf(sole), Eigen::Vector3d::UnitZ()));
+    frame.translation() = sole.translation();
+    return frame;
+  };
+  return ((level(other_truth).inverse() * truth).translation() - (level(other_estimated).inverse() * planned).translation())
+      .norm();
+}
+
 Eigen::Isometry3d WalkingRig::odomFromMap() const {
   // chidori_sim's map -> odom: the waist's heading (the gyro's), the soles' middle.
   const sc::StateEstimate& e = host_->estimate();

@@ -42,11 +42,12 @@ struct Landing {
   double error() const { return (truth.translation() - planned.translation()).norm(); }            ///< [m]
   double yawError() const;                                                                         ///< [rad]
   double estimateError() const { return (truth.translation() - estimated.translation()).norm(); }  ///< [m]
-  /// The landing's error relative to the other sole: the step the robot placed against the step it
-  /// was asked for from where it believed its other foot was (free of the odometry's drift) [m].
-  double relativeError() const {
-    return ((truth.translation() - other_truth.translation()) - (planned.translation() - other_estimated.translation())).norm();
-  }
+  /// The landing's error relative to the other sole: the step the robot placed (in its other sole's
+  /// true frame) against the step it was asked for from where it believed its other foot was (in
+  /// that sole's estimated frame): free of the odometry's drift, in position and in heading (the
+  /// gyro's heading drifts ~2 deg over 12 min of trials, which turned a 0.4 m step 20 mm); the frames
+  /// are level (a sole's tilt on the ground does not turn the step) [m].
+  double relativeError() const;
 };
 
 /// Simulator + robot interface + controller host, the host ticking once per physics step.
