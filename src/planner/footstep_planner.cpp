@@ -316,7 +316,8 @@ PlanResult FootstepPlanner::plan(const terrain::TerrainMap& map, const terrain::
         bool exact = false;
         const double h = heuristic(top, poseOf(top), poseOf(nodes_[top.parent]), goal, &exact);
         top.h_exact = exact;
-        if (h > top.h + 1e-6) {
+        // Compared as stored (a float): a double a float ulp above it would put the node back forever.
+        if (static_cast<float>(h) > top.h) {
           top.h = static_cast<float>(h);
           open_.push_back({top.g + epsilon * h, static_cast<float>(top.g), entry.node});
           std::push_heap(open_.begin(), open_.end(), heap_less);
