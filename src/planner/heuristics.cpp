@@ -96,7 +96,7 @@ bool DijkstraHeuristic::buildLevels(FootstepGraph& graph, const StopCheck& stop)
         // across them and the lattice search settles 3x more nodes (Fig. 6: 260 k instead of 87 k).
         const float cheap = bound;
         bound = kInf;
-        for (int h = 0; h < p.heading_count && bound > cheap; ++h) {
+        for (int h = 0; h < graph.distinctHeadings() && bound > cheap; ++h) {
           // Near the map's border most headings leave the observed cells: no sole query for those.
           if (graph.evaluator().tooFewObserved(ix, iy, h, p.min_supported_fraction)) continue;
           const Foothold& f = graph.foothold(ix, iy, h);

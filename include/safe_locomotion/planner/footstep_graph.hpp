@@ -89,6 +89,7 @@ class FootstepGraph {
 
   /// The foothold at a lattice pose (cached until the terrain or the cost table changes).
   const Foothold& foothold(int ix, int iy, int heading) {
+    heading = distinctHeading(heading);
     const std::size_t key = map_->index(ix, iy) * static_cast<std::size_t>(parameters_.heading_count) +
                             static_cast<std::size_t>(heading);
     std::uint32_t& slot = cache_index_[key];
@@ -101,10 +102,22 @@ class FootstepGraph {
   /// The foothold at a lattice pose: the cached one when evaluated before, else evaluated without
   /// filling the cache (for scans over many poses that the search would mostly never use).
   Foothold probe(int ix, int iy, int heading) {
+    heading = distinctHeading(heading);
     const std::size_t key = map_->index(ix, iy) * static_cast<std::size_t>(parameters_.heading_count) +
                             static_cast<std::size_t>(heading);
     const std::uint32_t slot = cache_index_[key];
     return slot == kNotCached ? evaluate(ix, iy, heading) : cache_[slot];
+  }
+  /// Headings whose soles differ: a sole centred on its cell covers the same cells at h and h + pi
+  /// (the rectangle is point-symmetric about its centre), so with an even heading count one query
+  /// serves both (half the sole queries).
+  int distinctHeadings() const {
+    return parameters_.heading_count % 2 == 0 ? parameters_.heading_count / 2 : parameters_.heading_count;
+  }
+  /// The heading whose query stands for `heading` (0 <= heading < heading_count).
+  int distinctHeading(int heading) const {
+    const int distinct = distinctHeadings();
+    return heading >= distinct ? heading - distinct : heading;
   }
   /// True when a sole centred on cell (ix, iy) is the same foothold at every heading: the evaluator's
   /// window is flat there, and no window within the obstacle margin's reach holds anything higher
