@@ -52,12 +52,21 @@ LatticeSuccessors::LatticeSuccessors(const FootstepModel& model, double resoluti
     }
   }
   // Two consecutive steps: leg A from B at heading h, then leg B from A at h + dh (squared cell
-  // distances: 2.3 M pairs with 36 headings, one square root at the end).
+  // distances, one square root at the end). |a + b| <= |a| + the longest b: a first step that
+  // cannot beat the largest so far skips its 2.3 M / 72 / 150 pairs (a fresh planner built this
+  // table in 7 % of a cold Fig. 6 plan).
+  std::vector<double> longest(steps_.size(), 0.0);  // per (heading, swing leg) [cells]
+  for (std::size_t i = 0; i < steps_.size(); ++i) {
+    for (const LatticeStep& b : steps_[i]) longest[i] = std::max(longest[i], std::hypot(b.dx, b.dy));
+  }
   long two_step_squared = 0;
   for (int h = 0; h < heading_count; ++h) {
     for (Leg first : {Leg::kLeft, Leg::kRight}) {
       for (const LatticeStep& a : steps(h, first)) {
         const int h2 = ((h + a.dheading) % heading_count + heading_count) % heading_count;
+        const double reach = std::hypot(a.dx, a.dy) +
+                             longest[static_cast<std::size_t>(h2) * 2 + static_cast<std::size_t>(otherLeg(first))];
+        if (reach * reach < static_cast<double>(two_step_squared) - 1e-6) continue;
         for (const LatticeStep& b : steps(h2, otherLeg(first))) {
           const long x = a.dx + b.dx, y = a.dy + b.dy;
           two_step_squared = std::max(two_step_squared, x * x + y * y);
