@@ -302,43 +302,6 @@ void DijkstraHeuristic::boundFromStart(FootstepGraph& graph, const std::array<Fo
       turn_start_[static_cast<std::size_t>(h)] = static_cast<float>(fewest);
     }
   }
-  // The body point's distance from the start's (body_bound.hpp): tighter than the cell bound on
-  // open floor, where that one hops 0.41 m a landing between coarse cells' boxes.
-  body_on_ = lm_ == 1 && heading_group_ == 1;
-  if (body_on_) {
-    body_.configure(graph);
-    body_.setStart(graph, start);
-    // Plus the least w_s * sum s of the landings up to this one (the level Dijkstra with safety
-    // alone, the seeds' own landings taken off as above): the distance bounds the "1" of each
-    // landing, this its safety part, so the sum is consistent too.
-    std::vector<float> safety;
-    solve(one_step_reach_, feet, 2, 0.0f, &safety);
-    // The seeds (levels within tolerance of a start foot, as in solve()): with safety alone many
-    // other levels are reached at 0 too.
-    float seed_safety = 0.0f;
-    for (std::size_t c = 0; c < coarse; ++c) {
-      for (int level = 0; level < level_count_[c]; ++level) {
-        const std::size_t node = c * kLevels + static_cast<std::size_t>(level);
-        const float* box = &level_box_[node * 4];
-        for (const Eigen::Vector2d& foot : feet) {
-          const double gx = std::clamp(foot.x(), static_cast<double>(box[0]), static_cast<double>(box[2]));
-          const double gy = std::clamp(foot.y(), static_cast<double>(box[1]), static_cast<double>(box[3]));
-          if (std::hypot(gx - foot.x(), gy - foot.y()) <= tolerance_ + 1e-6) seed_safety = std::max(seed_safety, level_cost_[node]);
-        }
-      }
-    }
-    safety_start_.assign(cell_start_.size(), kInf);
-    for (int iy = 0; iy < fine_y_; ++iy) {
-      for (int ix = 0; ix < fine_x_; ++ix) {
-        const std::uint8_t level = fine_level_[static_cast<std::size_t>(iy) * fine_x_ + ix];
-        if (level == 255) continue;
-        const std::size_t node = (static_cast<std::size_t>(iy / m_) * size_x_ + ix / m_) * kLevels + level;
-        if (std::isinf(safety[node])) continue;
-        float& cell = safety_start_[static_cast<std::size_t>(iy) * lsize_x_ + ix];
-        cell = std::min(cell, std::max(0.0f, safety[node] + level_cost_[node] - seed_safety));
-      }
-    }
-  }
   // The start feet's own lattice nodes: once one is settled, the search knows the plan's cost.
   for (Leg leg : {Leg::kLeft, Leg::kRight}) {
     LatticeState state;
@@ -467,12 +430,7 @@ bool DijkstraHeuristic::runLattice(FootstepGraph& graph, double time_budget, con
           if (usable && !graph.stepHeightAllowed(z_from, z_node, step.forward)) continue;
         }
         to_go[from] = through;
-        float start_bound = std::max(from_start[from_cell], turn_start[step.group]);
-        if (body_on_) {
-          const float safety = safety_start_[from_cell];
-          if (std::isinf(start_bound) || std::isinf(safety)) continue;  // the start cannot reach it: never needed
-          start_bound = safety + body_.max(cx - step.dx, cy - step.dy, step.group, otherLeg(leg), start_bound - safety);
-        }
+        const float start_bound = std::max(from_start[from_cell], turn_start[step.group]);
         if (std::isinf(start_bound)) continue;  // the start cannot reach it: never needed
         heap_.push(through + start_bound, static_cast<std::uint32_t>(from));
       }

@@ -30,7 +30,6 @@
 // s_k the cell costs at l_max spacing on the straight line from the foot to its goal foot.
 #pragma once
 
-#include "safe_locomotion/planner/body_bound.hpp"
 #include "safe_locomotion/planner/footstep_graph.hpp"
 #include "safe_locomotion/planner/radix_heap.hpp"
 #include "safe_locomotion/terrain/terrain_change.hpp"
@@ -180,14 +179,7 @@ class DijkstraHeuristic {
   /// hs of a lattice node: the larger of its cell's bound and its heading's turning bound [-].
   float startBound(std::size_t node) const {
     const std::size_t cells = static_cast<std::size_t>(lsize_x_) * static_cast<std::size_t>(lsize_y_);
-    const std::size_t cell = node % cells, plane = node / cells;
-    const float bound = std::max(cell_start_[cell], turn_start_[plane / 2]);
-    if (!body_on_) return bound;
-    const float safety = safety_start_[cell];
-    if (std::isinf(bound) || std::isinf(safety)) return std::max(bound, safety);  // the start cannot reach it
-    return safety + body_.max(static_cast<int>(cell % static_cast<std::size_t>(lsize_x_)),
-                              static_cast<int>(cell / static_cast<std::size_t>(lsize_x_)), static_cast<int>(plane / 2),
-                              static_cast<Leg>(plane & 1u), bound - safety);
+    return std::max(cell_start_[node % cells], turn_start_[node / cells / 2]);
   }
   void buildCoarseSteps(const FootstepGraph& graph);
   /// Starts the lattice search: the nodes that can close the plan, with the closing cost.
@@ -255,9 +247,6 @@ class DijkstraHeuristic {
   RadixHeap heap_;                        ///< the search's queue: (H + hs, node), least first (keys never drop)
   std::vector<float> cell_start_;         ///< per lattice cell: hs, bound of the cost from the start to land there
   std::vector<float> turn_start_;         ///< per heading group: landings needed to turn a foot there from the start
-  BodyBound body_;                        ///< per node: landings needed to carry the body point there from the start
-  std::vector<float> safety_start_;       ///< per lattice cell: least w_s * sum s of the landings from the start up to one there
-  bool body_on_{false};                   ///< exact lattice only (one map cell, one heading per node)
   float frontier_{0.0f};                  ///< least key left in the queue when the search stopped
   float stop_key_{std::numeric_limits<float>::infinity()};  ///< the search stops past this key
   static constexpr std::size_t kNoNode = std::numeric_limits<std::size_t>::max();
