@@ -14,7 +14,7 @@ target_link_libraries(${PROJECT_NAME}_planner PUBLIC ${PROJECT_NAME}_terrain ${P
 if(CATKIN_ENABLE_TESTING)
   catkin_add_gtest(test_footstep_planner test/planner/test_footstep_model.cpp test/planner/test_footstep_planner.cpp
     test/planner/test_planner_interrupts.cpp test/planner/test_planner_optimality.cpp test/planner/test_radix_heap.cpp
-    test/planner/test_swing_clearance.cpp
+    test/planner/test_swing_clearance.cpp test/planner/test_heading_symmetry.cpp
     WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
   target_link_libraries(test_footstep_planner ${PROJECT_NAME}_planner ${PROJECT_NAME}_scenario)
   target_include_directories(test_footstep_planner PRIVATE test/support)  # planner_scenes.hpp, shared with the bench
