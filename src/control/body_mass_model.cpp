@@ -1,10 +1,10 @@
 #include "safe_locomotion/control/body_mass_model.hpp"
 
 #include "safe_locomotion/control/leg_joint_trig.hpp"
+#include "safe_locomotion/control/recent_answers.hpp"
 #include "safe_locomotion/control/unit_axis_rotation.hpp"
 
 #include <atomic>
-#include <cstring>
 #include <stdexcept>
 
 namespace safe_locomotion::control {
@@ -73,22 +73,12 @@ Eigen::Vector3d BodyMassModel::cogInWaist(const std::array<LegJoints, 2>& q) con
   if (empty()) return Eigen::Vector3d::Zero();
   // Per thread, so concurrent callers share nothing; the joints compared bit for bit (the formula
   // gives the same bits for the same bits).
-  struct Answer {
-    std::uint64_t model{0};
+  struct Key {
+    std::uint64_t model;
     std::array<LegJoints, 2> q;
-    Eigen::Vector3d cog;
   };
-  thread_local std::array<Answer, 2> answers;
-  thread_local std::size_t oldest = 0;
-  for (const Answer& a : answers)
-    if (a.model == id_ && std::memcmp(a.q.data(), q.data(), sizeof(q)) == 0)
-      return a.cog;
-  Answer& a = answers[oldest];
-  oldest = 1 - oldest;
-  a.model = id_;
-  a.q = q;
-  a.cog = computeCogInWaist(q);
-  return a.cog;
+  thread_local RecentAnswers<Key, Eigen::Vector3d, 2> answers;
+  return answers.get(Key{id_, q}, [&] { return computeCogInWaist(q); });
 }
 
 Eigen::Vector3d BodyMassModel::computeCogInWaist(const std::array<LegJoints, 2>& q) const {

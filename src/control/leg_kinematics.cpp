@@ -1,13 +1,13 @@
 #include "safe_locomotion/control/leg_kinematics.hpp"
 
 #include "safe_locomotion/control/leg_joint_trig.hpp"
+#include "safe_locomotion/control/recent_answers.hpp"
 #include "safe_locomotion/control/unit_axis_rotation.hpp"
 
 #include <Eigen/Cholesky>
 
 #include <algorithm>
 #include <cmath>
-#include <cstring>
 #include <sstream>
 
 namespace safe_locomotion::control {
@@ -85,28 +85,13 @@ Eigen::Isometry3d legForwardKinematics(const LegGeometry& geometry, const LegJoi
   // measured COM, landing feedback) and every IK's seed (the previous solve's answer, whose sole
   // it computed last). Per thread, so concurrent callers share nothing; keyed by the bits of the
   // joints and of the geometry's offsets (the chain gives the same bits for the same bits).
-  struct Answer {
-    bool valid{false};
+  struct Key {
     LegJoints q;
     std::array<Eigen::Vector3d, kLegJoints + 1> offsets;
-    Eigen::Isometry3d sole;
   };
-  constexpr std::size_t kAnswers = 8;  // one tick's new poses: 2 measured, 2 per IK round and leg
-  thread_local std::array<Answer, kAnswers> answers;
-  thread_local std::size_t next = 0;
-  const auto offset = offsets(geometry);
-  for (const Answer& a : answers) {
-    if (a.valid && std::memcmp(a.q.data(), q.data(), sizeof(double) * kLegJoints) == 0 &&
-        std::memcmp(a.offsets.data(), offset.data(), sizeof(offset)) == 0)
-      return a.sole;
-  }
-  Answer& a = answers[next];
-  next = (next + 1) % kAnswers;
-  a.sole = legChainPose(geometry, q).sole;
-  a.q = q;
-  a.offsets = offset;
-  a.valid = true;
-  return a.sole;
+  thread_local RecentAnswers<Key, Eigen::Isometry3d, 8> answers;  // a tick's poses: 2 measured, 2 per IK round and leg
+  const Key key{q, offsets(geometry)};
+  return answers.get(key, [&] { return legChainPose(geometry, q).sole; });
 }
 
 Eigen::Matrix<double, 6, 6> legJacobian(const LegGeometry& geometry, const LegJoints& q) {
