@@ -169,9 +169,7 @@ void ChidoriSimRos::advertise() {
   body_contact_pub_ = nh_.advertise<BodyContactArray>("body_contacts", 10);
   for (const sim::ForceSensorConfig& fs : sim_->config().robot.force_sensors) {
     wrench_pubs_.push_back(sensor(geometry_msgs::WrenchStamped(), fs.name, 10));
-    wrench_frames_.push_back(fs.frame);
   }
-  imu_frame_ = sim_->config().robot.imu_frame;
   for (const sim::CameraConfig& c : sim_->config().robot.cameras) {
     CameraPublishers p;
     p.rgb = sensor(sensor_msgs::Image(), c.name + "/rgb/image_raw", 2);
@@ -323,13 +321,15 @@ void ChidoriSimRos::publishSensors() {
     // A sensor in a dropout sends nothing: its stamp does not advance.
     if (i < state.wrench_time.size() && state.wrench_time[i] <= published_wrench_time_[i]) continue;
     published_wrench_time_[i] = i < state.wrench_time.size() ? state.wrench_time[i] : sim_->time();
-    if (i >= wrench_listened_.size() || !wrench_listened_[i] || i >= wrench_frames_.size()) continue;
+    if (i >= wrench_listened_.size() || !wrench_listened_[i]) continue;
     const ros::Time wrench_stamp(published_wrench_time_[i]);
     const sim::Wrench wrench = state.wrenches[i];
-    publish_queue_.post([this, i, wrench_stamp, wrench] {
+    // The simulator's configuration outlives the queue (its last member): its frame names are read there.
+    const std::string& frame = sensors[i].frame;
+    publish_queue_.post([this, i, &frame, wrench_stamp, wrench] {
       geometry_msgs::WrenchStamped w;
       w.header.stamp = wrench_stamp;
-      w.header.frame_id = wrench_frames_[i];
+      w.header.frame_id = frame;
       w.wrench.force.x = wrench.force.x();
       w.wrench.force.y = wrench.force.y();
       w.wrench.force.z = wrench.force.z();
@@ -356,8 +356,9 @@ void ChidoriSimRos::publishSensors() {
     imu.linear_acceleration_covariance[4 * i] = accel_var;
     imu.orientation_covariance[4 * i] = 1e-6;  // ground truth
   }
-  publish_queue_.post([this, imu]() mutable {
-    imu.header.frame_id = imu_frame_;
+  const std::string& imu_frame = sim_->config().robot.imu_frame;
+  publish_queue_.post([this, &imu_frame, imu]() mutable {
+    imu.header.frame_id = imu_frame;
     imu_pub_.publish(imu);
   });
 }

@@ -83,8 +83,6 @@ class ChidoriSimRos {
   bool contacts_published_{false};             ///< the last body_contacts message had contacts
   std::uint64_t published_onsets_{0};          ///< Simulator::bodyContactOnsets() at the last message
   std::vector<ros::Publisher> wrench_pubs_;
-  std::vector<std::string> wrench_frames_;  ///< per F/T topic, its frame_id
-  std::string imu_frame_;
   struct CameraPublishers {
     ros::Publisher rgb, depth, label, rgb_info, depth_info;
   };
