@@ -27,6 +27,12 @@ Eigen::Matrix3d withYaw(const Eigen::Matrix3d& rotation, double yaw) {
   return Eigen::AngleAxisd(yaw - yawOf(rotation), Eigen::Vector3d::UnitZ()).toRotationMatrix() * rotation;
 }
 
+Eigen::Isometry3d levelFrame(const Eigen::Isometry3d& pose) {
+  Eigen::Isometry3d frame(Eigen::AngleAxisd(yawOf(pose), Eigen::Vector3d::UnitZ()));
+  frame.translation() = pose.translation();
+  return frame;
+}
+
 Eigen::Isometry3d midFootFrame(const Eigen::Isometry3d& left, const Eigen::Isometry3d& right) {
   Eigen::Isometry3d frame = Eigen::Isometry3d::Identity();
   frame.translation() = 0.5 * (left.translation() + right.translation());

@@ -34,6 +34,16 @@ TEST(Angles, WithYawKeepsTheTilt) {
   EXPECT_NEAR((w * Eigen::Vector3d::UnitZ()).z(), (r * Eigen::Vector3d::UnitZ()).z(), 1e-12);
 }
 
+TEST(Angles, LevelFrameKeepsPositionAndYawOnly) {
+  Eigen::Isometry3d p = Eigen::Isometry3d::Identity();
+  p.translate(Eigen::Vector3d(0.3, -0.2, 0.1));
+  p.rotate(Eigen::AngleAxisd(0.6, Eigen::Vector3d::UnitZ()) * Eigen::AngleAxisd(0.15, Eigen::Vector3d::UnitY()));
+  const Eigen::Isometry3d level = levelFrame(p);
+  EXPECT_TRUE(level.translation().isApprox(p.translation(), 1e-12));
+  EXPECT_NEAR(yawOf(level), 0.6, 1e-12);
+  EXPECT_NEAR((level.linear() * Eigen::Vector3d::UnitZ() - Eigen::Vector3d::UnitZ()).norm(), 0.0, 1e-12);
+}
+
 // The estimate is the truth seen from a drifted odometry frame (turned 0.3 rad, shifted), except that
 // each loaded sole's estimated heading is off by its leg's unseen twist: the transform follows the
 // waist's heading, and the soles' middle lands where the truth has it.

@@ -9,10 +9,7 @@ namespace {
 // The swing sole `offset` (dx, lateral, outward turn) from `stance`, for `swing`.
 Eigen::Isometry3d stepFrom(const Eigen::Isometry3d& stance, sc::Leg swing, double dx, double lateral, double turn) {
   const double side = swing == sc::Leg::kLeft ? 1.0 : -1.0;
-  Eigen::Isometry3d flat = Eigen::Isometry3d::Identity();
-  flat.translation() = stance.translation();
-  flat.rotate(Eigen::AngleAxisd(yawOf(stance), Eigen::Vector3d::UnitZ()));
-  Eigen::Isometry3d target = flat * Eigen::Translation3d(dx, side * lateral, 0.0);
+  Eigen::Isometry3d target = levelFrame(stance) * Eigen::Translation3d(dx, side * lateral, 0.0);
   target.rotate(Eigen::AngleAxisd(side * turn, Eigen::Vector3d::UnitZ()));
   return target;
 }
@@ -47,15 +44,10 @@ EnvelopeTrials walkEnvelopeTrials(WalkingRig& rig, const planner::FootstepModel&
                                   const std::vector<planner::StepOffset>& offsets, bool mid_walk, double max_error) {
   EnvelopeTrials result;
   for (const planner::StepOffset& s : offsets) {
-    Eigen::Isometry3d left = Eigen::Isometry3d::Identity(), right = Eigen::Isometry3d::Identity();
-    {  // on the floor, flat, where the soles stand
-      std::array<Eigen::Isometry3d, 2> now = rig.trueSoles();
-      for (Eigen::Isometry3d& sole : now) {
-        sole = stepFrom(sole, sc::Leg::kLeft, 0.0, 0.0, 0.0);
-        sole.translation().z() = 0.0;
-      }
-      left = now[0];
-    }
+    // The left sole where it stands, level on the floor.
+    Eigen::Isometry3d left = levelFrame(rig.trueSoles()[0]);
+    left.translation().z() = 0.0;
+    Eigen::Isometry3d right;
     std::vector<sc::Footstep> steps;
     if (mid_walk) {
       right = stepFrom(left, sc::Leg::kRight, 0.2, model.nominal_separation, 0.0);

@@ -107,12 +107,8 @@ bool WalkingRig::walk(const std::vector<sc::Footstep>& steps, double timeout, co
 }
 
 double Landing::relativeError() const {
-  const auto level = [](const Eigen::Isometry3d& sole) {
-    Eigen::Isometry3d frame(Eigen::AngleAxisd(yawOf(sole), Eigen::Vector3d::UnitZ()));
-    frame.translation() = sole.translation();
-    return frame;
-  };
-  return ((level(other_truth).inverse() * truth).translation() - (level(other_estimated).inverse() * planned).translation())
+  return ((levelFrame(other_truth).inverse() * truth).translation() -
+          (levelFrame(other_estimated).inverse() * planned).translation())
       .norm();
 }
 

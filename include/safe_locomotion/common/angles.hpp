@@ -19,6 +19,8 @@ double meanYaw(double a, double b);
 bool isValidPose(const Eigen::Isometry3d& pose);
 /// The rotation with its yaw replaced by `yaw`, keeping its tilt (roll and pitch of the z axis).
 Eigen::Matrix3d withYaw(const Eigen::Matrix3d& rotation, double yaw);
+/// The pose's level frame: its position, turned by its yaw alone (upright).
+Eigen::Isometry3d levelFrame(const Eigen::Isometry3d& pose);
 /// The frame between two soles: at the middle of their origins, turned by their mean yaw, upright.
 Eigen::Isometry3d midFootFrame(const Eigen::Isometry3d& left, const Eigen::Isometry3d& right);
 /// Perfect localisation: the map -> odom transform that puts the estimated robot where the truth has
