@@ -41,7 +41,7 @@ install(TARGETS ${PROJECT_NAME}_control
 if(CATKIN_ENABLE_TESTING)
   foreach(name preview_controller gait_generator leg_kinematics stance_mode balance_monitor landing_feedback
                state_estimator reference_force_updater cog_shift zmp_limit stepping_guard force_balancer
-               cop_stabilizer unit_axis_rotation)
+               cop_stabilizer unit_axis_rotation recent_answers)
     catkin_add_gtest(test_control_${name} test/control/test_${name}.cpp)
     target_link_libraries(test_control_${name} ${PROJECT_NAME}_control)
   endforeach()

@@ -5,6 +5,9 @@
 namespace safe_locomotion {
 
 double wrapAngle(double angle) {
+  // remainder() returns an angle within [-pi, pi] itself (the quotient rounds to 0; at +-pi to even),
+  // but at a cost: the controller wraps a dozen joint angles a tick.
+  if (angle > -M_PI && angle <= M_PI) return angle;
   double wrapped = std::remainder(angle, 2.0 * M_PI);
   if (wrapped <= -M_PI) wrapped += 2.0 * M_PI;
   return wrapped;

@@ -57,6 +57,14 @@ void BodyMassModel::precomputeFixedFrames() {
     fixed_pose_[i] = t;
     fixed_term_[i] = f.mass * (t * f.com);
   }
+  // A moved frame with no mass of its own or below it (the soles) adds nothing: not posed at all.
+  std::vector<bool> carries(frames_.size(), false);
+  for (std::size_t i = frames_.size(); i-- > 0;) {
+    const Frame& f = frames_[i];
+    if (f.mass != 0.0 || static_cast<int>(i) == waist_) carries[i] = true;
+    if (carries[i] && f.parent >= 0) carries[static_cast<std::size_t>(f.parent)] = true;
+  }
+  for (std::size_t i = 0; i < frames_.size(); ++i) frames_[i].posed = frames_[i].slot < 0 || carries[i];
   if (frames_[static_cast<std::size_t>(waist_)].slot < 0) waist_inverse_ = fixed_pose_[static_cast<std::size_t>(waist_)].inverse();
 }
 
@@ -73,12 +81,11 @@ Eigen::Vector3d BodyMassModel::cogInWaist(const std::array<LegJoints, 2>& q) con
   if (empty()) return Eigen::Vector3d::Zero();
   // Per thread, so concurrent callers share nothing; the joints compared bit for bit (the formula
   // gives the same bits for the same bits).
-  struct Key {
-    std::uint64_t model;
-    std::array<LegJoints, 2> q;
-  };
-  thread_local RecentAnswers<Key, Eigen::Vector3d, 2> answers;
-  return answers.get(Key{id_, q}, [&] { return computeCogInWaist(q); });
+  constexpr std::size_t kKeyLength = 1 + 2 * kLegJoints;
+  thread_local RecentAnswers<kKeyLength, Eigen::Vector3d, 2> answers;
+  KeyWriter<kKeyLength> key;
+  key.addBits(id_).addVector(q[0]).addVector(q[1]);
+  return answers.get(key.key(), [&] { return computeCogInWaist(q); });
 }
 
 Eigen::Vector3d BodyMassModel::computeCogInWaist(const std::array<LegJoints, 2>& q) const {
@@ -98,6 +105,7 @@ Eigen::Vector3d BodyMassModel::computeCogInWaist(const std::array<LegJoints, 2>&
       weighted += fixed_term_[i];
       continue;
     }
+    if (!f.posed) continue;
     const Frame& parent = frames_[static_cast<std::size_t>(f.parent)];
     const Eigen::Isometry3d& p = parent.slot < 0 ? fixed_pose_[static_cast<std::size_t>(f.parent)] : pose[parent.slot];
     Eigen::Isometry3d t;

@@ -15,9 +15,6 @@ namespace {
 
 using Vector6d = Eigen::Matrix<double, 6, 1>;
 
-Eigen::Matrix3d rotX(double a) { return Eigen::AngleAxisd(a, Eigen::Vector3d::UnitX()).toRotationMatrix(); }
-Eigen::Matrix3d rotY(double a) { return Eigen::AngleAxisd(a, Eigen::Vector3d::UnitY()).toRotationMatrix(); }
-
 // Joint axes in their own frames, chain order.
 const std::array<Eigen::Vector3d, kLegJoints>& jointAxes() {
   static const std::array<Eigen::Vector3d, kLegJoints> axes{
@@ -64,19 +61,31 @@ const char* toString(IkStatus status) {
   return "unknown";
 }
 
-LegChainPose legChainPose(const LegGeometry& geometry, const LegJoints& q) {
+namespace {
+
+// The sole's pose down the chain, and each joint's position and axis when `joints` is given (the
+// Jacobian's need; the forward kinematics skips them).
+Eigen::Isometry3d walkChain(const LegGeometry& geometry, const LegJoints& q, LegChainPose* joints) {
   const auto offset = offsets(geometry);
   const LegJointTrig trig = legJointTrig(q);  // the mass model turns by the same angles
-  LegChainPose pose;
   Eigen::Isometry3d frame = Eigen::Isometry3d::Identity();
   for (std::size_t i = 0; i < static_cast<std::size_t>(kLegJoints); ++i) {
     frame.translate(offset[i]);
-    pose.joint_position[i] = frame.translation();
-    pose.joint_axis[i] = frame.linear() * jointAxes()[i];
+    if (joints) {
+      joints->joint_position[i] = frame.translation();
+      joints->joint_axis[i] = frame.linear() * jointAxes()[i];
+    }
     rotateAboutUnitAxis(frame.linear(), kJointAxisIndex[i], trig.sin[i], trig.cos[i]);
   }
   frame.translate(offset[kLegJoints]);
-  pose.sole = frame;
+  return frame;
+}
+
+}  // namespace
+
+LegChainPose legChainPose(const LegGeometry& geometry, const LegJoints& q) {
+  LegChainPose pose;
+  pose.sole = walkChain(geometry, q, &pose);
   return pose;
 }
 
@@ -85,13 +94,12 @@ Eigen::Isometry3d legForwardKinematics(const LegGeometry& geometry, const LegJoi
   // measured COM, landing feedback) and every IK's seed (the previous solve's answer, whose sole
   // it computed last). Per thread, so concurrent callers share nothing; keyed by the bits of the
   // joints and of the geometry's offsets (the chain gives the same bits for the same bits).
-  struct Key {
-    LegJoints q;
-    std::array<Eigen::Vector3d, kLegJoints + 1> offsets;
-  };
-  thread_local RecentAnswers<Key, Eigen::Isometry3d, 8> answers;  // a tick's poses: 2 measured, 2 per IK round and leg
-  const Key key{q, offsets(geometry)};
-  return answers.get(key, [&] { return legChainPose(geometry, q).sole; });
+  constexpr std::size_t kKeyLength = kLegJoints + 3 * (kLegJoints + 1);
+  thread_local RecentAnswers<kKeyLength, Eigen::Isometry3d, 8> answers;  // a tick's poses: 2 measured, 2 per IK round and leg
+  KeyWriter<kKeyLength> key;
+  key.addVector(q);
+  for (const Eigen::Vector3d& offset : offsets(geometry)) key.addVector(offset);
+  return answers.get(key.key(), [&] { return walkChain(geometry, q, nullptr); });
 }
 
 Eigen::Matrix<double, 6, 6> legJacobian(const LegGeometry& geometry, const LegJoints& q) {
@@ -125,7 +133,9 @@ LegJoints analyticLegIk(const LegGeometry& g, const Eigen::Isometry3d& sole_in_w
   if (roll < -M_PI / 2) roll += M_PI;
   q(5) = roll;
   q(4) = -std::atan2(r.x(), std::copysign(std::hypot(r.y(), r.z()), r.z())) - ankle_offset;
-  const Eigen::Matrix3d R = R7 * rotX(q(5)).transpose() * rotY(q(3) + q(4)).transpose();
+  Eigen::Matrix3d R = R7;  // R7 Rx(q5)^T Ry(q3 + q4)^T, turned in place
+  rotateAboutUnitAxis(R, 0, -q(5));
+  rotateAboutUnitAxis(R, 1, -(q(3) + q(4)));
   q(0) = std::atan2(-R(0, 1), R(1, 1));
   q(1) = std::atan2(R(2, 1), -R(0, 1) * std::sin(q(0)) + R(1, 1) * std::cos(q(0)));
   q(2) = std::atan2(-R(2, 0), R(2, 2));

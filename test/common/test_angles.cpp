@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <vector>
 
 namespace safe_locomotion {
 namespace {
@@ -12,6 +13,21 @@ TEST(Angles, WrapAngleIntoMinusPiPi) {
   const struct { double in, out; } cases[] = {{0.0, 0.0}, {M_PI, M_PI}, {-M_PI, M_PI}, {3 * M_PI, M_PI},
                                                {2 * M_PI + 0.1, 0.1}, {-0.1 - 4 * M_PI, -0.1}};
   for (const auto& c : cases) EXPECT_NEAR(wrapAngle(c.in), c.out, 1e-12) << "wrapAngle(" << c.in << ")";
+}
+
+TEST(Angles, WrapAngleIsTheRemainderBitForBit) {
+  // The fast path inside (-pi, pi] must give what std::remainder gives there, and NaN stays NaN.
+  const auto reference = [](double a) {
+    const double wrapped = std::remainder(a, 2.0 * M_PI);
+    return wrapped <= -M_PI ? wrapped + 2.0 * M_PI : wrapped;
+  };
+  std::vector<double> angles{std::nextafter(M_PI, 4.0), std::nextafter(-M_PI, 0.0), -M_PI, M_PI, 0.0, -0.0};
+  for (int i = -4000; i <= 4000; ++i) angles.push_back(i * (M_PI / 1000.0));
+  for (double a : angles) {
+    ASSERT_EQ(wrapAngle(a), reference(a)) << a;
+    ASSERT_EQ(std::signbit(wrapAngle(a)), std::signbit(reference(a))) << a;
+  }
+  EXPECT_TRUE(std::isnan(wrapAngle(std::nan(""))));
 }
 
 TEST(Angles, YawMeanAndValidity) {

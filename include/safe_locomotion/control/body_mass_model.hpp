@@ -46,6 +46,7 @@ class BodyMassModel {
     int slot{-1};  // moved by a leg joint (its own or an ancestor's): index of its per-call pose, else -1
     bool turned{true};  // origin has a rotation (else its linear part is exactly the identity)
     int principal{-1};  // axis is exactly unit x, y or z (0, 1, 2): the rotation is a 2 x 2 block
+    bool posed{true};   // false: moved, but neither it nor any frame below it has mass (it adds 0)
   };
   /// Poses and mass terms of the frames no leg joint moves, evaluated once with the same arithmetic
   /// that cogInWaist() used for them on every call (so its results are unchanged, bit for bit).
