@@ -1,7 +1,8 @@
 // Real-time factor of the CHIDORI simulation standing still, with and without both cameras (wall
 // clock and CPU), solver and contact variants against the first shipped setting, and the time of
 // one camera frame; the default is the shipped one (whole-body contact and the sensor models on).
-// Last line: key=value pairs.
+// Last line: key=value pairs. `sim_bench [root] [world] [seconds] [--shipped-only]`: the last runs the
+// shipped setting without cameras alone (about a second), for benches that sample it repeatedly.
 #include "safe_locomotion/scenario/scenario.hpp"
 #include "safe_locomotion/sim/simulator.hpp"
 
@@ -119,9 +120,16 @@ int main(int argc, char** argv) {
   const std::string root = argc > 1 ? argv[1] : ".";
   const std::string world = argc > 2 ? argv[2] : root + "/config/worlds/fig9.yaml";
   const double sim_seconds = argc > 3 ? std::stod(argv[3]) : 5.0;
+  const bool shipped_only = argc > 4 && std::string(argv[4]) == "--shipped-only";
   const scenario::Scenario scene = benchScenario(world);
   const sim::RobotModel model = sim::RobotModel::fromFile(root + "/urdf/chidori.urdf");
   sim::SimConfig config;
+  if (shipped_only) {
+    const PhysicsRun run = standPhysics(model, config, scene, sim_seconds);
+    std::printf("rtf_no_cameras=%.2f rtf_no_cameras_cpu=%.2f physics_us_per_step=%.1f fallen=%d\n", run.rtf, run.rtf_cpu,
+                run.us_per_step, run.fallen);
+    return 0;
+  }
 
   // Solver and contact settings side by side: cost against F/T accuracy. "before" is the setting
   // this simulator shipped with first (quickstep 50 iterations, all 3 x 3 sole points, cameras
