@@ -161,7 +161,9 @@ IkResult solveLegIk(const LegGeometry& geometry, const Eigen::Isometry3d& sole_i
 
   LegJoints q = analyticLegIk(geometry, sole_in_waist);
   Vector6d e = poseError(sole_in_waist, legForwardKinematics(geometry, q));
-  if (seed) {
+  // The seed (the last answer) replaces the analytic start only where that misses: once the target
+  // has moved at all the seed misses by the move, so it never won against an exact analytic answer.
+  if (seed && !withinTolerance(e, options)) {
     const Vector6d e_seed = poseError(sole_in_waist, legForwardKinematics(geometry, *seed));
     if (e_seed.norm() < e.norm()) {
       q = *seed;
