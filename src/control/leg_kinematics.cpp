@@ -91,8 +91,8 @@ LegChainPose legChainPose(const LegGeometry& geometry, const LegJoints& q) {
 
 Eigen::Isometry3d legForwardKinematics(const LegGeometry& geometry, const LegJoints& q) {
   // A control tick asks again for the same legs and joints: the measured joints (state estimate,
-  // measured COM, landing feedback) and every IK's seed (the previous solve's answer, whose sole
-  // it computed last). Per thread, so concurrent callers share nothing; keyed by the bits of the
+  // measured COM, landing feedback), and an IK's seed (the previous solve's answer, whose sole it
+  // computed last) where the analytic answer misses. Per thread, so concurrent callers share nothing; keyed by the bits of the
   // joints and of the geometry's offsets (the chain gives the same bits for the same bits).
   constexpr std::size_t kKeyLength = kLegJoints + 3 * (kLegJoints + 1);
   thread_local RecentAnswers<kKeyLength, Eigen::Isometry3d, 8> answers;  // a tick's poses: 2 measured, 2 per IK round and leg
