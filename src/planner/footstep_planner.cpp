@@ -14,6 +14,10 @@ using Clock = std::chrono::steady_clock;
 double seconds(Clock::duration d) { return std::chrono::duration<double>(d).count(); }
 constexpr double kInf = std::numeric_limits<double>::infinity();
 constexpr std::uint64_t kGoalKey = ~0ull;
+/// The open list orders f rounded to this [-]: an exact h (a float sum along the lattice) and the
+/// lattice's frontier bound for the same cost differ by float rounding, and must tie.
+constexpr double kFQuantum = 1.0 / 65536.0;
+double quantized(double f) { return std::round(f / kFQuantum) * kFQuantum; }
 /// Longest wall time between two progress callbacks (feedback, and the chance to cancel) [s].
 constexpr double kFeedbackPeriod = 0.02;
 
@@ -259,7 +263,11 @@ PlanResult FootstepPlanner::plan(const terrain::TerrainMap& map, const terrain::
   bool found = false, timed_out = false, expansion_limit = false, depth_limited = false;
   std::uint32_t best = 0;
   double best_distance = kInf;
-  const auto heap_less = [](const OpenEntry& a, const OpenEntry& b) { return a.f > b.f || (a.f == b.f && a.g < b.g); };
+  // Least f first; among equal f an exact h first (a frontier bound at the same f may hide a dearer
+  // node, whose exact h would cost the lattice search a whole key level), then the deeper node.
+  const auto heap_less = [](const OpenEntry& a, const OpenEntry& b) {
+    return a.f > b.f || (a.f == b.f && (a.exact < b.exact || (a.exact == b.exact && a.g < b.g)));
+  };
   const FootPose2D* start_feet = start_feet_;
   // A search on a kept heuristic that outgrows stale_expansion_budget starts again on a rebuilt one
   // (the old values lie far below the new cost-to-go somewhere the last plan did not pass).
@@ -288,7 +296,7 @@ PlanResult FootstepPlanner::plan(const terrain::TerrainMap& map, const terrain::
       bool inserted;
       node_index_.findOrInsert(root.state.key(), static_cast<std::uint32_t>(nodes_.size()), &inserted);
       nodes_.push_back(root);
-      open_.push_back({0.0, 0.0f, root.parent});
+      open_.push_back({0.0, 0.0f, root.parent, 1u});
       std::push_heap(open_.begin(), open_.end(), heap_less);
     }
 
@@ -307,8 +315,8 @@ PlanResult FootstepPlanner::plan(const terrain::TerrainMap& map, const terrain::
         // back with that h).
         if (!dijkstra_.latticeSettled(top.state)) {
           heuristic_work([&] {
-            dijkstra_.extendTo(graph, static_cast<float>(entry.f), 0.5 * time_limit - seconds(Clock::now() - start_time),
-                               interrupted);
+            dijkstra_.extendFor(graph, top.state, top.h, 0.5 * time_limit - seconds(Clock::now() - start_time),
+                                interrupted);
             return true;
           });
           if (cancelled) break;
@@ -319,7 +327,7 @@ PlanResult FootstepPlanner::plan(const terrain::TerrainMap& map, const terrain::
         // Compared as stored (a float): a double a float ulp above it would put the node back forever.
         if (static_cast<float>(h) > top.h) {
           top.h = static_cast<float>(h);
-          open_.push_back({top.g + epsilon * h, static_cast<float>(top.g), entry.node});
+          open_.push_back({quantized(top.g + epsilon * h), static_cast<float>(top.g), entry.node, exact ? 1u : 0u});
           std::push_heap(open_.begin(), open_.end(), heap_less);
           continue;
         }
@@ -400,7 +408,7 @@ PlanResult FootstepPlanner::plan(const terrain::TerrainMap& map, const terrain::
         m.depth = static_cast<std::uint16_t>(n.depth + 1);
         m.h = static_cast<float>(h);
         m.h_exact = exact;
-        open_.push_back({g + epsilon * m.h, static_cast<float>(g), slot});
+        open_.push_back({quantized(g + epsilon * m.h), static_cast<float>(g), slot, exact ? 1u : 0u});
         std::push_heap(open_.begin(), open_.end(), heap_less);
       };
       LatticeState closing;

@@ -18,9 +18,6 @@ constexpr int kHeadingsPerGroup = 1;
 /// Most nodes of the lattice Dijkstra (4 bytes each, plus its queue): the 8 m x 8 m map at 0.02 m
 /// with 36 headings has 11.5 M.
 constexpr std::size_t kMaxLatticeNodes = std::size_t{1} << 24;
-/// How far past the plan's cost the lattice search settles nodes [-]: the forward search then sees
-/// exact values on every plan within two steps of the best, and only lower bounds beyond.
-constexpr float kStopMargin = 0.5f;
 
 int floorDiv(int a, int b) { return a >= 0 ? a / b : -((-a + b - 1) / b); }
 
@@ -309,8 +306,22 @@ void DijkstraHeuristic::boundFromStart(FootstepGraph& graph, const std::array<Fo
     root_nodes_[static_cast<std::size_t>(leg)] =
         on ? latticeNode(state.ix / lm_, state.iy / lm_, state.heading / heading_group_, leg) : kNoNode;
   }
+  // The first steps the forward search can take from the real (off-lattice) start feet, with their
+  // costs: the plan's cost is the least of cost + H over them (the start feet's lattice nodes stand
+  // up to half a cell and half a heading bin off and may step where the real feet cannot).
+  first_steps_.clear();
+  first_cell_.assign(static_cast<std::size_t>(lsize_x_) * static_cast<std::size_t>(lsize_y_), 0);
+  for (Leg leg : {Leg::kLeft, Leg::kRight}) {
+    const FootPose2D& foot = start[static_cast<std::size_t>(leg)];
+    const float z = graph.footholdAt(foot).z;
+    graph.forEachStartSuccessor(foot, leg, z, [&](const LatticeState& s, const Foothold&, double cost) {
+      first_steps_.push_back({latticeNode(s.ix / lm_, s.iy / lm_, s.heading / heading_group_, s.leg), static_cast<float>(cost)});
+      first_cell_[static_cast<std::size_t>(s.iy / lm_) * lsize_x_ + s.ix / lm_] = 1;
+    });
+  }
   stop_key_ = kInf;
   root_settled_ = false;
+  shell_key_ = -1.0f;
   have_start_ = true;
   last_start_ = start;
 }
@@ -372,9 +383,41 @@ bool DijkstraHeuristic::runLattice(FootstepGraph& graph, double time_budget, con
   const float* const landing = cell_landing_.data();
   const int width = lsize_x_, height = lsize_y_;
   std::size_t pops = 0;
+  const std::uint8_t* const first_cell = first_cell_.data();
+  float plan = kInf;  // the least cost + H of the first steps so far
+  for (const auto& [first, cost] : first_steps_) plan = std::min(plan, cost + to_go[first]);
   while (!heap_.empty()) {
     const auto [key, node] = heap_.top();
-    if (key > stop_key_) {
+    if (!root_settled_ && key >= plan) {
+      // The plan's cost is the least over the forward search's first steps of their cost + H
+      // (tentative; `plan`, kept as they are reached). Every key below this one is settled, so no
+      // first step can do better: the search stops here, before the nodes of this key (on a free
+      // floor a whole ring of them, most on no good plan), but for the first steps that carry the
+      // plan's cost (their successors on the plan are settled already): the forward search needs
+      // their exact values, and a frontier bound there would tie with the plan's f. Ties pop
+      // largest H first from here on, so those (next to the start) come first.
+      root_settled_ = true;
+      heap_.orderTies(to_go);
+      shell_.clear();
+      for (const auto& [first, cost] : first_steps_) {
+        if (cost + to_go[first] <= plan) shell_.push_back(first);
+      }
+      shell_key_ = key;
+    }
+    if (shell_key_ >= 0.0f) {
+      bool done = key > shell_key_;
+      if (!done) {
+        done = true;
+        for (const std::size_t first : shell_) done = done && lattice_done_[first];
+      }
+      if (done) {
+        shell_key_ = -1.0f;
+        stop_key_ = -kInf;
+        frontier_ = key;
+        return true;
+      }
+    }
+    if (key > stop_key_ || (target_ != kNoNode && lattice_done_[target_])) {
       frontier_ = key;
       return true;
     }
@@ -389,10 +432,6 @@ bool DijkstraHeuristic::runLattice(FootstepGraph& graph, double time_budget, con
     lattice_done_[node] = true;
     ++settled_count_;
     const float value = to_go[node];
-    if (!root_settled_ && (node == root_nodes_[0] || node == root_nodes_[1])) {
-      root_settled_ = true;  // the first start node settled gives the plan's cost
-      stop_key_ = value + kStopMargin;
-    }
     const std::size_t c = node % cells;
     const std::size_t plane = node / cells;
     const Leg leg = static_cast<Leg>(plane & 1u);
@@ -430,6 +469,11 @@ bool DijkstraHeuristic::runLattice(FootstepGraph& graph, double time_budget, con
           if (usable && !graph.stepHeightAllowed(z_from, z_node, step.forward)) continue;
         }
         to_go[from] = through;
+        if (first_cell[from_cell] && !root_settled_) {
+          for (const auto& [first, cost] : first_steps_) {
+            if (first == from) plan = std::min(plan, cost + through);
+          }
+        }
         const float start_bound = std::max(from_start[from_cell], turn_start[step.group]);
         if (std::isinf(start_bound)) continue;  // the start cannot reach it: never needed
         heap_.push(through + start_bound, static_cast<std::uint32_t>(from));
@@ -441,9 +485,28 @@ bool DijkstraHeuristic::runLattice(FootstepGraph& graph, double time_budget, con
 }
 
 void DijkstraHeuristic::extendTo(FootstepGraph& graph, float key, double time_budget, const StopCheck& stop) {
-  if (lattice_to_go_.empty() || heap_.empty() || key + kStopMargin <= stop_key_) return;
-  stop_key_ = key + kStopMargin;
+  if (lattice_to_go_.empty() || heap_.empty() || frontier_ > key) return;
+  stop_key_ = key;
   lattice_complete_ = runLattice(graph, time_budget, stop);
+  stop_key_ = -kInf;  // a later call goes on from the frontier
+}
+
+void DijkstraHeuristic::extendFor(FootstepGraph& graph, const LatticeState& state, float h, double time_budget,
+                                  const StopCheck& stop) {
+  if (lattice_to_go_.empty() || heap_.empty() || state.ix < 0 || state.iy < 0 || state.ix >= fine_x_ ||
+      state.iy >= fine_y_) {
+    return;
+  }
+  const std::size_t node = latticeNode(state.ix / lm_, state.iy / lm_, state.heading / heading_group_, state.leg);
+  if (lattice_done_[node]) return;
+  // Its bound frontier - hs exceeds h once the frontier passes h + hs; settled before that, it is exact.
+  const float needed = h + startBound(node);
+  if (frontier_ > needed) return;
+  stop_key_ = needed;
+  target_ = node;
+  lattice_complete_ = runLattice(graph, time_budget, stop);
+  target_ = kNoNode;
+  stop_key_ = -kInf;
 }
 
 bool DijkstraHeuristic::build(FootstepGraph& graph, const GoalStance& goal, const std::array<FootPose2D, 2>& start,

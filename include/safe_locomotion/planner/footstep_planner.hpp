@@ -68,9 +68,10 @@ class FootstepPlanner {
     bool h_exact{true};  ///< false: h is the lattice search's frontier bound, refined when popped
   };
   struct OpenEntry {  // 16 bytes
-    double f;
-    float g;  ///< for tie-breaking (deeper first) and to skip stale entries
-    std::uint32_t node;
+    double f;  ///< rounded to kFQuantum: f's that differ by float rounding only are ties
+    float g;   ///< for tie-breaking (deeper first) and to skip stale entries
+    std::uint32_t node : 31;
+    std::uint32_t exact : 1;  ///< h was exact when queued: first among ties
   };
 
   /// h of a node; `exact` (when given) is false where h is the lattice search's frontier bound.

@@ -62,9 +62,13 @@ class DijkstraHeuristic {
   bool build(FootstepGraph& graph, const GoalStance& goal, const std::array<FootPose2D, 2>& start,
              double lattice_time_budget = std::numeric_limits<double>::infinity(), const StopCheck& stop = {});
 
-  /// Resumes the lattice search until its frontier's key exceeds `key` + the stop margin (or the
-  /// budget [s] runs out), so that the states a forward search reaches at f <= key get exact values.
+  /// Resumes the lattice search until its frontier's key exceeds `key` (or the budget [s] runs out),
+  /// so that every state whose H + hs is at most `key` gets its exact value.
   void extendTo(FootstepGraph& graph, float key, double time_budget, const StopCheck& stop = {});
+  /// Resumes the lattice search until `state` is settled or its frontier bound exceeds `h` (what the
+  /// forward search holds for it), whichever comes first (or the budget [s] runs out).
+  void extendFor(FootstepGraph& graph, const LatticeState& state, float h, double time_budget,
+                 const StopCheck& stop = {});
 
   /// Lower bound of w_s * (sum of the safety costs of the remaining landings) from a foot at (x, y)
   /// [-]; infinity when no chain of landings reaches a goal foot.
@@ -251,7 +255,12 @@ class DijkstraHeuristic {
   float stop_key_{std::numeric_limits<float>::infinity()};  ///< the search stops past this key
   static constexpr std::size_t kNoNode = std::numeric_limits<std::size_t>::max();
   std::array<std::size_t, 2> root_nodes_{{kNoNode, kNoNode}};  ///< the start feet's lattice nodes
-  bool root_settled_{false};              ///< one of them is settled (stop_key_ is then finite)
+  bool root_settled_{false};              ///< the search has reached the plan's cost (its first stop)
+  std::size_t target_{kNoNode};           ///< extendFor(): the node it settles
+  std::vector<std::pair<std::size_t, float>> first_steps_;  ///< the forward search's first steps: (node, cost)
+  float shell_key_{-1.0f};                ///< >= 0 while the search settles the plan's first steps at that key
+  std::vector<std::size_t> shell_;        ///< those first steps
+  std::vector<std::uint8_t> first_cell_;  ///< per lattice cell: 1 where a first step lands
   bool have_start_{false};
   std::array<FootPose2D, 2> last_start_{};
   bool lattice_complete_{false};

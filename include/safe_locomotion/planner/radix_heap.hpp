@@ -1,6 +1,8 @@
 // A monotone priority queue (radix heap) of non-negative float keys, for searches whose popped keys
 // never decrease (A* with a consistent heuristic): push O(1), pop amortised O(bits). Keys are
-// ordered by their IEEE bit patterns, which sort like the values for keys >= 0. ROS-free.
+// ordered by their IEEE bit patterns, which sort like the values for keys >= 0. Entries of equal
+// key pop last in, first out, or, once orderTies() is on, largest tie value first (a binary heap
+// over the entries of the least key only). ROS-free.
 #pragma once
 
 #include <algorithm>
@@ -19,8 +21,25 @@ class RadixHeap {
   /// Empties the queue; the next keys may start again from 0.
   void clear() {
     for (auto& bucket : buckets_) bucket.clear();
+    ordered_.clear();
+    tie_ = nullptr;
     last_ = 0;
     size_ = 0;
+  }
+  /// From now on entries of equal key pop largest `tie[value]` first, the tie value read when the
+  /// entry joins the least key's entries (`tie` must outlive the queue's use; nullptr: LIFO again).
+  void orderTies(const float* tie) {
+    if (tie_ == tie) return;
+    if (tie_ != nullptr) {  // back to the plain bucket
+      for (const auto& e : ordered_) buckets_[0].push_back({last_, e.second});
+      ordered_.clear();
+    }
+    tie_ = tie;
+    if (tie_ != nullptr) {
+      for (const auto& e : buckets_[0]) ordered_.push_back({tie_[e.second], e.second});
+      buckets_[0].clear();
+      std::make_heap(ordered_.begin(), ordered_.end(), tieLess);
+    }
   }
   bool empty() const { return size_ == 0; }
   std::size_t size() const { return size_; }
@@ -29,19 +48,31 @@ class RadixHeap {
   void push(float key, std::uint32_t value) {
     std::uint32_t b = key > 0.0f ? bitsOf(key) : 0u;
     if (b < last_) b = last_;
-    buckets_[bucketOf(b)].push_back({b, value});
+    const std::size_t i = bucketOf(b);
+    if (i == 0 && tie_ != nullptr) {
+      ordered_.push_back({tie_[value], value});
+      std::push_heap(ordered_.begin(), ordered_.end(), tieLess);
+    } else {
+      buckets_[i].push_back({b, value});
+    }
     ++size_;
   }
   /// The entry with the least key (the queue must not be empty).
   Entry top() {
     settle();
+    if (tie_ != nullptr) return {keyOf(last_), ordered_.front().second};
     const auto& e = buckets_[0].back();
     return {keyOf(e.first), e.second};
   }
   /// Removes top().
   void pop() {
     settle();
-    buckets_[0].pop_back();
+    if (tie_ != nullptr) {
+      std::pop_heap(ordered_.begin(), ordered_.end(), tieLess);
+      ordered_.pop_back();
+    } else {
+      buckets_[0].pop_back();
+    }
     --size_;
   }
 
@@ -50,6 +81,9 @@ class RadixHeap {
     std::uint32_t b;
     std::memcpy(&b, &key, sizeof b);
     return b;
+  }
+  static bool tieLess(const std::pair<float, std::uint32_t>& a, const std::pair<float, std::uint32_t>& b) {
+    return a.first < b.first;
   }
   static float keyOf(std::uint32_t b) {
     float key;
@@ -62,7 +96,7 @@ class RadixHeap {
   }
   /// Moves the least entries into bucket 0: the first non-empty bucket is split around its least key.
   void settle() {
-    if (!buckets_[0].empty()) return;
+    if (!buckets_[0].empty() || !ordered_.empty()) return;
     std::size_t i = 1;
     while (buckets_[i].empty()) ++i;
     std::uint32_t least = buckets_[i].front().first;
@@ -71,11 +105,18 @@ class RadixHeap {
     std::vector<std::pair<std::uint32_t, std::uint32_t>> moving;
     moving.swap(buckets_[i]);
     for (const auto& e : moving) buckets_[bucketOf(e.first)].push_back(e);  // all into buckets below i
+    if (tie_ != nullptr) {
+      for (const auto& e : buckets_[0]) ordered_.push_back({tie_[e.second], e.second});
+      buckets_[0].clear();
+      std::make_heap(ordered_.begin(), ordered_.end(), tieLess);
+    }
     // `moving` frees its storage: were every bucket to keep its largest capacity, the queue of the
     // 8 m map's search would hold several times its entries (peak RSS 168 -> 203 MB).
   }
 
   std::array<std::vector<std::pair<std::uint32_t, std::uint32_t>>, 33> buckets_;
+  std::vector<std::pair<float, std::uint32_t>> ordered_;  ///< the least key's entries while ties are ordered: (tie, value)
+  const float* tie_{nullptr};
   std::uint32_t last_{0};
   std::size_t size_{0};
 };
