@@ -190,6 +190,7 @@ void DijkstraHeuristic::buildCoarseSteps(const FootstepGraph& graph) {
       }
     }
   }
+  buildBodyPoint(graph);
   // In memory order: the relaxations of one node then sweep its neighbourhood forwards.
   for (std::vector<CoarseStep>& steps : coarse_predecessors_) {
     std::sort(steps.begin(), steps.end(),
@@ -319,11 +320,109 @@ void DijkstraHeuristic::boundFromStart(FootstepGraph& graph, const std::array<Fo
       first_cell_[static_cast<std::size_t>(s.iy / lm_) * lsize_x_ + s.ix / lm_] = 1;
     });
   }
+  bodyFromStart(start);
   stop_key_ = kInf;
   root_settled_ = false;
   shell_key_ = -1.0f;
   have_start_ = true;
   last_start_ = start;
+}
+
+void DijkstraHeuristic::buildBodyPoint(const FootstepGraph& graph) {
+  // A point fixed in each foot's frame, ox ahead and oy towards the other foot, moves by at most
+  // D cells over any lattice step (the snapped table at every heading): the one with the least D.
+  body_step_ = 0.0f;
+  body_offset_.clear();
+  if (lm_ != 1 || heading_group_ != 1) return;
+  const LatticeSuccessors& successors = graph.successors();
+  const int headings = successors.headingCount();
+  const double res = fine_resolution_;
+  std::vector<double> cosine(static_cast<std::size_t>(headings)), sine(static_cast<std::size_t>(headings));
+  for (int h = 0; h < headings; ++h) {
+    cosine[static_cast<std::size_t>(h)] = std::cos(2.0 * M_PI * h / headings);
+    sine[static_cast<std::size_t>(h)] = std::sin(2.0 * M_PI * h / headings);
+  }
+  const auto offset = [&](int h, Leg leg, double ox, double oy, double* x, double* y) {
+    h = (h % headings + headings) % headings;
+    const double side = leg == Leg::kLeft ? -1.0 : 1.0;  // the other foot lies to the left foot's right
+    *x = (cosine[static_cast<std::size_t>(h)] * ox - sine[static_cast<std::size_t>(h)] * side * oy) / res;
+    *y = (sine[static_cast<std::size_t>(h)] * ox + cosine[static_cast<std::size_t>(h)] * side * oy) / res;
+  };
+  const auto largestMove = [&](double ox, double oy) {
+    double largest = 0.0;
+    for (int h = 0; h < headings; ++h) {
+      for (Leg swing : {Leg::kLeft, Leg::kRight}) {
+        double px, py;
+        offset(h, otherLeg(swing), ox, oy, &px, &py);
+        for (const LatticeStep& step : successors.steps(h, swing)) {
+          double nx, ny;
+          offset(h + step.dheading, swing, ox, oy, &nx, &ny);
+          const double mx = step.dx + nx - px, my = step.dy + ny - py;
+          largest = std::max(largest, mx * mx + my * my);
+        }
+      }
+    }
+    return std::sqrt(largest);
+  };
+  double best = std::numeric_limits<double>::infinity();
+  for (double ox = 0.0; ox <= 0.061; ox += 0.02) {
+    for (double oy = 0.06; oy <= 0.141; oy += 0.02) {
+      const double move = largestMove(ox, oy);
+      if (move < best - 1e-9) {
+        best = move;
+        body_ox_ = ox;
+        body_oy_ = oy;
+      }
+    }
+  }
+  body_offset_.assign(static_cast<std::size_t>(group_count_) * 2 * 2, 0.0f);
+  for (int h = 0; h < headings; ++h) {
+    for (Leg leg : {Leg::kLeft, Leg::kRight}) {
+      double x, y;
+      offset(h, leg, body_ox_, body_oy_, &x, &y);
+      const std::size_t plane = static_cast<std::size_t>(h) * 2 + static_cast<std::size_t>(leg);
+      body_offset_[plane * 2] = static_cast<float>(x + 0.5);  // from the cell's index to its centre
+      body_offset_[plane * 2 + 1] = static_cast<float>(y + 0.5);
+    }
+  }
+  body_move_ = static_cast<float>(best);
+}
+
+void DijkstraHeuristic::bodyFromStart(const std::array<FootPose2D, 2>& start) {
+  // Over the first step from a real start foot the point moves by at most D + slack (measured on
+  // the first steps themselves): k landings from the start move it at most slack + k D, so a foot
+  // whose point lies d from the start foot's needs ceil((d - slack) / D) landings (each costs
+  // >= 1). Consistent along every lattice step (it grows by at most 1), like the cell and turning
+  // bounds it is combined with.
+  body_step_ = 0.0f;
+  if (body_offset_.empty()) return;
+  const double res = fine_resolution_;
+  double start_point[2][2];
+  for (Leg leg : {Leg::kLeft, Leg::kRight}) {
+    const FootPose2D& foot = start[static_cast<std::size_t>(leg)];
+    const double side = leg == Leg::kLeft ? -1.0 : 1.0;
+    const double c = std::cos(foot.yaw), s = std::sin(foot.yaw);
+    start_point[static_cast<std::size_t>(leg)][0] = (foot.x - origin_.x() + c * body_ox_ - s * side * body_oy_) / res;
+    start_point[static_cast<std::size_t>(leg)][1] = (foot.y - origin_.y() + s * body_ox_ + c * side * body_oy_) / res;
+  }
+  double first = body_move_;
+  const std::size_t cells = static_cast<std::size_t>(lsize_x_) * static_cast<std::size_t>(lsize_y_);
+  for (const auto& first_step : first_steps_) {
+    const std::size_t node = first_step.first;
+    const std::size_t cell = node % cells;
+    const std::size_t plane = node / cells;
+    const Leg swing = static_cast<Leg>(plane & 1u);
+    const double* from = start_point[static_cast<std::size_t>(otherLeg(swing))];
+    const double bx = static_cast<double>(cell % static_cast<std::size_t>(lsize_x_)) + body_offset_[plane * 2];
+    const double by = static_cast<double>(cell / static_cast<std::size_t>(lsize_x_)) + body_offset_[plane * 2 + 1];
+    first = std::max(first, std::hypot(bx - from[0], by - from[1]));
+  }
+  for (int i = 0; i < 2; ++i) {
+    body_start_[2 * i] = static_cast<float>(start_point[i][0]);
+    body_start_[2 * i + 1] = static_cast<float>(start_point[i][1]);
+  }
+  body_slack_ = static_cast<float>(first - body_move_) + 1e-3f;  // and float rounding
+  body_step_ = body_move_;
 }
 
 float DijkstraHeuristic::landingHeight(FootstepGraph& graph, std::size_t cell, int heading, bool* usable) const {
@@ -384,6 +483,7 @@ bool DijkstraHeuristic::runLattice(FootstepGraph& graph, double time_budget, con
   const int width = lsize_x_, height = lsize_y_;
   std::size_t pops = 0;
   const std::uint8_t* const first_cell = first_cell_.data();
+  const bool body_on = body_step_ > 0.0f;
   float plan = kInf;  // the least cost + H of the first steps so far
   for (const auto& [first, cost] : first_steps_) plan = std::min(plan, cost + to_go[first]);
   while (!heap_.empty()) {
@@ -474,7 +574,12 @@ bool DijkstraHeuristic::runLattice(FootstepGraph& graph, double time_budget, con
             if (first == from) plan = std::min(plan, cost + through);
           }
         }
-        const float start_bound = std::max(from_start[from_cell], turn_start[step.group]);
+        float start_bound = std::max(from_start[from_cell], turn_start[step.group]);
+        if (body_on) {
+          start_bound = std::max(start_bound, bodyBound(cx - step.dx, cy - step.dy,
+                                                        static_cast<std::size_t>(step.group) * 2 +
+                                                            static_cast<std::size_t>(otherLeg(leg))));
+        }
         if (std::isinf(start_bound)) continue;  // the start cannot reach it: never needed
         heap_.push(through + start_bound, static_cast<std::uint32_t>(from));
       }

@@ -462,3 +462,55 @@ TEST_F(PlannerOptimalityOnFig6, AKeptHeuristicIsDroppedWhenThePlanRoseOrItsSearc
     EXPECT_NEAR(s.time_terrain + s.time_safety + s.time_heuristic + s.time_search, s.time_total, 1e-6) << name;
   }
 }
+
+TEST(PlannerOptimality, FrontierBoundOfEveryStateStaysBelowItsExactCostToGo) {
+  // The lattice search stops at the plan's cost; every state it has not settled gets the frontier
+  // bound (frontier - the bound from the start: cell, turning and body point). Against the search
+  // run to exhaustion, no state's value may be higher, and settled ones must be equal.
+  const FootstepModel model = smallModel();
+  const terrain::SafetyCostTable costs = smallCosts();
+  int states = 0, bounded = 0;
+  for (std::uint64_t seed : {1u, 2u, 4u}) {
+    const scenario::Scenario scene = smallMap(seed);
+    const terrain::TerrainMap map = terrain::rasterizeScenario(scene);
+    const PlanRequest request = requestFor(scene, model);
+    PlannerParameters p;
+    p.heading_count = 18;
+    p.goal_yaw_tolerance = 0.2;
+    p.safety_weight = 1.0;
+    FootstepPlanner planner(model, p);
+    const PlanResult r = planner.plan(map, costs, request);
+    if (r.status != PlanStatus::kOk) continue;
+    FootstepGraph& graph = planner.graph();
+    const GoalStance goal = graph.goalStance(request.goal);
+    const std::array<FootPose2D, 2> start{request.start_left, request.start_right};
+    DijkstraHeuristic stopped, exhausted;
+    stopped.build(graph, goal, start);
+    exhausted.build(graph, goal, start);
+    exhausted.extendTo(graph, std::numeric_limits<float>::max(), 1e9);
+    ASSERT_TRUE(exhausted.latticeComplete());
+    EXPECT_LT(stopped.latticeSettledCount(), exhausted.latticeSettledCount()) << "seed " << seed;
+    for (int iy = 0; iy < map.sizeY(); ++iy) {
+      for (int ix = 0; ix < map.sizeX(); ++ix) {
+        for (int h = 0; h < p.heading_count; ++h) {
+          for (Leg leg : {Leg::kLeft, Leg::kRight}) {
+            const LatticeState state{ix, iy, h, leg};
+            bool settled = false;
+            const double exact = exhausted.latticeCostToGo(state);
+            const double value = stopped.latticeCostToGo(state, &settled);
+            if (std::isinf(exact)) continue;
+            ++states;
+            if (settled) {
+              EXPECT_NEAR(value, exact, 1e-5) << "seed " << seed << " " << ix << " " << iy << " " << h;
+            } else {
+              EXPECT_LE(value, exact + 1e-5) << "seed " << seed << " " << ix << " " << iy << " " << h;
+              bounded += value > 0.0;
+            }
+          }
+        }
+      }
+    }
+  }
+  EXPECT_GT(states, 1000);
+  EXPECT_GT(bounded, 100);  // the bound is not trivially 0
+}

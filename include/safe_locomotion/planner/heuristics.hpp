@@ -36,6 +36,7 @@
 
 #include <algorithm>
 #include <array>
+#include <cmath>
 #include <functional>
 #include <limits>
 #include <map>
@@ -183,7 +184,21 @@ class DijkstraHeuristic {
   /// hs of a lattice node: the larger of its cell's bound and its heading's turning bound [-].
   float startBound(std::size_t node) const {
     const std::size_t cells = static_cast<std::size_t>(lsize_x_) * static_cast<std::size_t>(lsize_y_);
-    return std::max(cell_start_[node % cells], turn_start_[node / cells / 2]);
+    const std::size_t cell = node % cells;
+    const float bound = std::max(cell_start_[cell], turn_start_[node / cells / 2]);
+    if (body_step_ <= 0.0f) return bound;
+    return std::max(bound, bodyBound(static_cast<int>(cell % static_cast<std::size_t>(lsize_x_)),
+                                     static_cast<int>(cell / static_cast<std::size_t>(lsize_x_)), node / cells));
+  }
+  /// Landings from the start to a foot of plane `plane` (heading group, leg) in lattice cell
+  /// (cx, cy), by its body point (exact lattice only) [-].
+  float bodyBound(int cx, int cy, std::size_t plane) const {
+    const float bx = static_cast<float>(cx) + body_offset_[plane * 2];
+    const float by = static_cast<float>(cy) + body_offset_[plane * 2 + 1];
+    const float ax = bx - body_start_[0], ay = by - body_start_[1];
+    const float cx2 = bx - body_start_[2], cy2 = by - body_start_[3];
+    const float d = std::sqrt(std::min(ax * ax + ay * ay, cx2 * cx2 + cy2 * cy2));
+    return std::max(0.0f, std::ceil((d - body_slack_) / body_step_ - 1e-4f));
   }
   void buildCoarseSteps(const FootstepGraph& graph);
   /// Starts the lattice search: the nodes that can close the plan, with the closing cost.
@@ -192,6 +207,10 @@ class DijkstraHeuristic {
   void rebuildHeap();
   /// The bound hs per lattice cell of the cost from `start` to a landing there, and the start's nodes.
   void boundFromStart(FootstepGraph& graph, const std::array<FootPose2D, 2>& start);
+  /// The body point's offset and largest move over a lattice step (with the coarse steps).
+  void buildBodyPoint(const FootstepGraph& graph);
+  /// The body-point bound's start points and first-step slack (boundFromStart()).
+  void bodyFromStart(const std::array<FootPose2D, 2>& start);
   /// Runs (or resumes) it; false when the budget [s] ran out before its stop.
   bool runLattice(FootstepGraph& graph, double time_budget, const StopCheck& stop);
   /// Height [m] of the foothold of exact lattice node (map cell `cell`, heading `heading`); `usable`
@@ -261,6 +280,15 @@ class DijkstraHeuristic {
   float shell_key_{-1.0f};                ///< >= 0 while the search settles the plan's first steps at that key
   std::vector<std::size_t> shell_;        ///< those first steps
   std::vector<std::uint8_t> first_cell_;  ///< per lattice cell: 1 where a first step lands
+  // The body-point bound from the start (exact lattice only): a point fixed in the foot's frame,
+  // towards the stance's middle, moves at most body_step_ cells per lattice step.
+  std::vector<float> body_offset_;        ///< per plane (heading, leg): the point from the cell's centre [cells]
+  float body_step_{0.0f};                 ///< its largest move over one lattice step [cells]; 0: off
+  float body_move_{0.0f};                 ///< body_step_ of the coarse steps, before a start is known
+  double body_ox_{0.0};                   ///< the point ahead of the foot [m]
+  double body_oy_{0.0};                   ///< and towards the other foot [m]
+  float body_slack_{0.0f};                ///< how much more the first step from the real start feet moves it [cells]
+  float body_start_[4]{};                 ///< the start feet's body points (x, y per leg) [cells, map frame]
   bool have_start_{false};
   std::array<FootPose2D, 2> last_start_{};
   bool lattice_complete_{false};
