@@ -87,19 +87,18 @@ bool DijkstraHeuristic::buildLevels(FootstepGraph& graph, const StopCheck& stop)
         // Flat and of one label: every heading is usable at exactly that bound, no sole query.
         cell_all_groups_[lattice_cell] = 1;
       } else {
-        // Elsewhere (object borders) the least cost of a usable sole over the headings, stopping
-        // at the first that reaches the cheap bound: with the cheap bound alone the rims of the
-        // footholds, where no sole fits, count as landings; the bound from the start then hops
-        // across them and the lattice search settles 3x more nodes (Fig. 6: 260 k instead of 87 k).
-        const float cheap = bound;
-        bound = kInf;
-        for (int h = 0; h < graph.distinctHeadings() && bound > cheap; ++h) {
-          // Near the map's border most headings leave the observed cells: no sole query for those.
-          if (graph.evaluator().tooFewObserved(ix, iy, h, p.min_supported_fraction)) continue;
-          const Foothold& f = graph.foothold(ix, iy, h);
-          if (f.valid()) bound = std::min(bound, f.safety_cost);
+        // Elsewhere (object borders) the cheap bound too, with no sole query: it is below the cost
+        // of every sole centred there. The rims of the footholds, where no sole fits, then count
+        // as landings, and the grid bounds hop across them; since the lattice search's key holds
+        // the body-point bound, that costs it a few per cent more nodes (Fig. 6: 71 864 instead of
+        // 66 846, the 8 m map 2.23 M instead of 1.95 M), against half the sole queries of a cold
+        // plan (30 537 -> 13 402; 934 k -> 601 k). Only a cell that no heading's sole can find
+        // enough observed cells for (the map's border) is left out.
+        bool observed = false;
+        for (int h = 0; h < graph.distinctHeadings() && !observed; ++h) {
+          observed = !graph.evaluator().tooFewObserved(ix, iy, h, p.min_supported_fraction);
         }
-        if (std::isinf(bound)) continue;  // no sole centred here is ever usable
+        if (!observed) continue;
       }
       cell_landing_[lattice_cell] = std::min(cell_landing_[lattice_cell], 1.0f + w_s * bound);
       const std::size_t c = static_cast<std::size_t>(iy / m_) * size_x_ + ix / m_;
@@ -248,14 +247,16 @@ void DijkstraHeuristic::rebuildHeap() {
   }
 }
 
-void DijkstraHeuristic::boundFromStart(FootstepGraph& graph, const std::array<FootPose2D, 2>& start) {
+bool DijkstraHeuristic::boundFromStart(FootstepGraph& graph, const std::array<FootPose2D, 2>& start,
+                                       const StopCheck& stop) {
+  have_start_ = false;
   // hs(cell): a lower bound of the cost of the landings from the start feet up to one in the cell.
   // The level Dijkstra seeded at the start feet counts a chain's landings from the seed's on and
   // without the last one's; adding the last landing and taking off the dearest seed's gives a
   // bound that is consistent along the lattice's steps (each a hop <= R1 between levels).
   const Eigen::Vector2d feet[2] = {{start[0].x, start[0].y}, {start[1].x, start[1].y}};
   std::vector<float> from_start;
-  solve(one_step_reach_, feet, 2, 1.0f, &from_start);
+  if (!solve(one_step_reach_, feet, 2, 1.0f, &from_start, stop)) return false;
   float seed_landing = 1.0f;
   const std::size_t coarse = static_cast<std::size_t>(size_x_) * static_cast<std::size_t>(size_y_);
   for (std::size_t c = 0; c < coarse; ++c) {
@@ -264,6 +265,13 @@ void DijkstraHeuristic::boundFromStart(FootstepGraph& graph, const std::array<Fo
       if (from_start[node] == 0.0f) seed_landing = std::max(seed_landing, 1.0f + level_cost_[node]);
     }
   }
+  // The same for the safety sum alone (landings cost w_s s): added to the body-point bound, which
+  // counts landings only. Same seeds, the dearest seed's safety taken off.
+  std::vector<float> safety_from_start;
+  const bool body = !body_offset_.empty() && graph.parameters().safety_weight > 0.0;
+  if (body && !solve(one_step_reach_, feet, 2, 0.0f, &safety_from_start, stop)) return false;
+  const float seed_safety = seed_landing - 1.0f;
+  safety_start_.assign(body ? static_cast<std::size_t>(lsize_x_) * static_cast<std::size_t>(lsize_y_) : 0, kInf);
   cell_start_.assign(static_cast<std::size_t>(lsize_x_) * static_cast<std::size_t>(lsize_y_), kInf);
   for (int iy = 0; iy < fine_y_; ++iy) {
     for (int ix = 0; ix < fine_x_; ++ix) {
@@ -274,6 +282,10 @@ void DijkstraHeuristic::boundFromStart(FootstepGraph& graph, const std::array<Fo
       const float bound = std::max(0.0f, from_start[node] + 1.0f + level_cost_[node] - seed_landing);
       float& cell = cell_start_[static_cast<std::size_t>(iy / lm_) * lsize_x_ + ix / lm_];
       cell = std::min(cell, bound);
+      if (body && !std::isinf(safety_from_start[node])) {
+        float& safety = safety_start_[static_cast<std::size_t>(iy / lm_) * lsize_x_ + ix / lm_];
+        safety = std::min(safety, std::max(0.0f, safety_from_start[node] + level_cost_[node] - seed_safety));
+      }
     }
   }
   // Turning: consecutive footholds differ in heading by at most the successor table's largest turn
@@ -326,6 +338,7 @@ void DijkstraHeuristic::boundFromStart(FootstepGraph& graph, const std::array<Fo
   shell_key_ = -1.0f;
   have_start_ = true;
   last_start_ = start;
+  return true;
 }
 
 void DijkstraHeuristic::buildBodyPoint(const FootstepGraph& graph) {
@@ -484,6 +497,7 @@ bool DijkstraHeuristic::runLattice(FootstepGraph& graph, double time_budget, con
   std::size_t pops = 0;
   const std::uint8_t* const first_cell = first_cell_.data();
   const bool body_on = body_step_ > 0.0f;
+  const float* const safety_start = safety_start_.empty() ? nullptr : safety_start_.data();
   float plan = kInf;  // the least cost + H of the first steps so far
   for (const auto& [first, cost] : first_steps_) plan = std::min(plan, cost + to_go[first]);
   while (!heap_.empty()) {
@@ -578,7 +592,8 @@ bool DijkstraHeuristic::runLattice(FootstepGraph& graph, double time_budget, con
         if (body_on) {
           start_bound = std::max(start_bound, bodyBound(cx - step.dx, cy - step.dy,
                                                         static_cast<std::size_t>(step.group) * 2 +
-                                                            static_cast<std::size_t>(otherLeg(leg))));
+                                                            static_cast<std::size_t>(otherLeg(leg))) +
+                                                  (safety_start != nullptr ? safety_start[from_cell] : 0.0f));
         }
         if (std::isinf(start_bound)) continue;  // the start cannot reach it: never needed
         heap_.push(through + start_bound, static_cast<std::uint32_t>(from));
@@ -638,7 +653,7 @@ bool DijkstraHeuristic::build(FootstepGraph& graph, const GoalStance& goal, cons
     if (lattice) {
       // Settled values stay exact; a new start only re-keys the rest and moves the stop.
       if (!have_start_ || !sameFeet(start, last_start_)) {
-        boundFromStart(graph, start);
+        if (!boundFromStart(graph, start, stop)) return false;
         rebuildHeap();
       }
       lattice_complete_ = runLattice(graph, lattice_time_budget, stop);
@@ -655,14 +670,18 @@ bool DijkstraHeuristic::build(FootstepGraph& graph, const GoalStance& goal, cons
   // Backward Dijkstras over the levels: one-step chains to either goal foot (safety only, and steps
   // with safety), and each foot's own two-step chain to its goal foot (steps with safety).
   const Eigen::Vector2d both[2] = {goal_[0], goal_[1]};
-  solve(one_step_reach_, both, 2, 0.0f, &safety_to_go_);
-  solve(one_step_reach_, both, 2, 1.0f, &combined_to_go_);
+  // Each can take tens of ms on a big map: the stop check interrupts them (nothing is kept then).
+  have_goal_ = false;
+  if (!solve(one_step_reach_, both, 2, 0.0f, &safety_to_go_, stop) ||
+      !solve(one_step_reach_, both, 2, 1.0f, &combined_to_go_, stop)) {
+    return false;
+  }
   for (Leg leg : {Leg::kLeft, Leg::kRight}) {
     const auto i = static_cast<std::size_t>(leg);
-    solve(two_step_reach_, &goal_[i], 1, 1.0f, &chain_to_go_[i]);
+    if (!solve(two_step_reach_, &goal_[i], 1, 1.0f, &chain_to_go_[i], stop)) return false;
   }
   if (lattice) {
-    boundFromStart(graph, start);
+    if (!boundFromStart(graph, start, stop)) return false;
     seedLattice(graph, goal);
     lattice_complete_ = runLattice(graph, lattice_time_budget, stop);
   } else {
@@ -674,8 +693,8 @@ bool DijkstraHeuristic::build(FootstepGraph& graph, const GoalStance& goal, cons
   return true;
 }
 
-void DijkstraHeuristic::solve(double reach_radius, const Eigen::Vector2d* goals, int goal_count, float step,
-                              std::vector<float>* cost_to_go) const {
+bool DijkstraHeuristic::solve(double reach_radius, const Eigen::Vector2d* goals, int goal_count, float step,
+                              std::vector<float>* cost_to_go, const StopCheck& stop) const {
   const std::size_t cells = static_cast<std::size_t>(size_x_) * static_cast<std::size_t>(size_y_);
   const std::size_t nodes = cells * kLevels;
   // Coarse cells that can hold two boxes within the reach of each other.
@@ -716,7 +735,9 @@ void DijkstraHeuristic::solve(double reach_radius, const Eigen::Vector2d* goals,
     }
   }
   const float reach_limit = static_cast<float>(reach_radius + 1e-6);
+  std::size_t pops = 0;
   while (!queue.empty()) {
+    if ((++pops & 255u) == 0 && stop && stop()) return false;  // a few hundred us between checks
     const auto [d, node] = queue.top();
     queue.pop();
     if (d > reach[node]) continue;
@@ -738,6 +759,7 @@ void DijkstraHeuristic::solve(double reach_radius, const Eigen::Vector2d* goals,
       }
     }
   }
+  return true;
 }
 
 double DijkstraHeuristic::lookup(const std::vector<float>& grid, double x, double y) const {

@@ -57,8 +57,9 @@ class DijkstraHeuristic {
   /// not settled get a lower bound (still admissible, only looser). The per-cell bounds (which need
   /// sole queries) are kept while the graph's terrain stamp is unchanged, the lattice values while
   /// the goal is also unchanged (a new start only extends the search).
-  /// `stop` (when given) interrupts it: false when it did so before the per-cell bounds were
-  /// complete (no heuristic then; the next build() starts them again), true otherwise (a lattice
+  /// `stop` (when given) interrupts it: false when it did so before the per-cell bounds, the goal's
+  /// grid Dijkstras or the bounds from the start were complete (no heuristic then; the next build()
+  /// starts the incomplete ones again), true otherwise (a lattice
   /// search cut short stays admissible, like one whose budget ran out).
   bool build(FootstepGraph& graph, const GoalStance& goal, const std::array<FootPose2D, 2>& start,
              double lattice_time_budget = std::numeric_limits<double>::infinity(), const StopCheck& stop = {});
@@ -188,7 +189,8 @@ class DijkstraHeuristic {
     const float bound = std::max(cell_start_[cell], turn_start_[node / cells / 2]);
     if (body_step_ <= 0.0f) return bound;
     return std::max(bound, bodyBound(static_cast<int>(cell % static_cast<std::size_t>(lsize_x_)),
-                                     static_cast<int>(cell / static_cast<std::size_t>(lsize_x_)), node / cells));
+                                     static_cast<int>(cell / static_cast<std::size_t>(lsize_x_)), node / cells) +
+                               (safety_start_.empty() ? 0.0f : safety_start_[cell]));
   }
   /// Landings from the start to a foot of plane `plane` (heading group, leg) in lattice cell
   /// (cx, cy), by its body point (exact lattice only) [-].
@@ -206,7 +208,8 @@ class DijkstraHeuristic {
   /// The search's queue from every node with a tentative value and not settled yet.
   void rebuildHeap();
   /// The bound hs per lattice cell of the cost from `start` to a landing there, and the start's nodes.
-  void boundFromStart(FootstepGraph& graph, const std::array<FootPose2D, 2>& start);
+  /// False when `stop` interrupted it (no bound then).
+  bool boundFromStart(FootstepGraph& graph, const std::array<FootPose2D, 2>& start, const StopCheck& stop);
   /// The body point's offset and largest move over a lattice step (with the coarse steps).
   void buildBodyPoint(const FootstepGraph& graph);
   /// The body-point bound's start points and first-step slack (boundFromStart()).
@@ -219,8 +222,9 @@ class DijkstraHeuristic {
   /// The least cost 1 + w_s * c_s of landing with a sole of heading group `group` centred in
   /// lattice cell `cell` [-]; infinity when none is usable (evaluated once, when first asked).
   float landingCost(FootstepGraph& graph, std::size_t cell, int group);
-  void solve(double reach_radius, const Eigen::Vector2d* goals, int goal_count, float step,
-             std::vector<float>* cost_to_go) const;
+  /// False when `stop` interrupted it (the grid is then incomplete).
+  bool solve(double reach_radius, const Eigen::Vector2d* goals, int goal_count, float step,
+             std::vector<float>* cost_to_go, const StopCheck& stop) const;
   double lookup(const std::vector<float>& grid, double x, double y) const;
 
   static constexpr int kLevels = 4;  ///< cost levels per coarse cell
@@ -288,6 +292,7 @@ class DijkstraHeuristic {
   double body_ox_{0.0};                   ///< the point ahead of the foot [m]
   double body_oy_{0.0};                   ///< and towards the other foot [m]
   float body_slack_{0.0f};                ///< how much more the first step from the real start feet moves it [cells]
+  std::vector<float> safety_start_;       ///< per lattice cell: the least safety sum of the landings from the start up to one there (with the body bound)
   float body_start_[4]{};                 ///< the start feet's body points (x, y per leg) [cells, map frame]
   bool have_start_{false};
   std::array<FootPose2D, 2> last_start_{};
