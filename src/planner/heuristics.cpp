@@ -87,18 +87,22 @@ bool DijkstraHeuristic::buildLevels(FootstepGraph& graph, const StopCheck& stop)
         // Flat and of one label: every heading is usable at exactly that bound, no sole query.
         cell_all_groups_[lattice_cell] = 1;
       } else {
-        // Elsewhere (object borders) the cheap bound too, with no sole query: it is below the cost
-        // of every sole centred there. The rims of the footholds, where no sole fits, then count
-        // as landings, and the grid bounds hop across them; since the lattice search's key holds
-        // the body-point bound, that costs it a few per cent more nodes (Fig. 6: 71 864 instead of
-        // 66 846, the 8 m map 2.23 M instead of 1.95 M), against half the sole queries of a cold
-        // plan (30 537 -> 13 402; 934 k -> 601 k). Only a cell that no heading's sole can find
-        // enough observed cells for (the map's border) is left out.
-        bool observed = false;
-        for (int h = 0; h < graph.distinctHeadings() && !observed; ++h) {
-          observed = !graph.evaluator().tooFewObserved(ix, iy, h, p.min_supported_fraction);
+        // Elsewhere (object borders) the least cost of a usable sole over the headings, stopping
+        // at the first that reaches the cheap bound: with the cheap bound alone the rims of the
+        // footholds, where no sole fits, count as landings and the bound from the start hops
+        // across them. Now that the lattice search's key holds the body-point bound, that costs
+        // Fig. 6 8 % more nodes (71 864 instead of 66 846) against 30 537 -> 13 402 sole queries,
+        // but Fig. 9 2.6x more (1.09 M instead of 413 k), and leaving out only cells beside
+        // nothing higher than a step up did not win that back: the scan stays.
+        const float cheap = bound;
+        bound = kInf;
+        for (int h = 0; h < graph.distinctHeadings() && bound > cheap; ++h) {
+          // Near the map's border most headings leave the observed cells: no sole query for those.
+          if (graph.evaluator().tooFewObserved(ix, iy, h, p.min_supported_fraction)) continue;
+          const Foothold& f = graph.foothold(ix, iy, h);
+          if (f.valid()) bound = std::min(bound, f.safety_cost);
         }
-        if (!observed) continue;
+        if (std::isinf(bound)) continue;  // no sole centred here is ever usable
       }
       cell_landing_[lattice_cell] = std::min(cell_landing_[lattice_cell], 1.0f + w_s * bound);
       const std::size_t c = static_cast<std::size_t>(iy / m_) * size_x_ + ix / m_;
