@@ -73,6 +73,20 @@ bool DijkstraHeuristic::buildLevels(FootstepGraph& graph, const StopCheck& stop)
   group_block_.assign(cell_landing_.size(), kNoBlock);
   group_landing_.clear();
   // Levels: the map cells of each coarse cell grouped by their lower bound of the safety cost.
+  // Distinct headings spread out: each step of the scan halves the largest gap left.
+  std::vector<int> scan_order;
+  {
+    const int distinct = graph.distinctHeadings();
+    std::vector<std::uint8_t> taken(static_cast<std::size_t>(distinct), 0);
+    for (int step = distinct; scan_order.size() < static_cast<std::size_t>(distinct); step = std::max(1, step / 2)) {
+      for (int h = 0; h < distinct; h += step) {
+        if (!taken[static_cast<std::size_t>(h)]) {
+          taken[static_cast<std::size_t>(h)] = 1;
+          scan_order.push_back(h);
+        }
+      }
+    }
+  }
   const float c_max = static_cast<float>(p.max_safety_cost);
   const float w_s = static_cast<float>(p.safety_weight);
   for (int iy = 0; iy < fine_y_; ++iy) {
@@ -94,9 +108,13 @@ bool DijkstraHeuristic::buildLevels(FootstepGraph& graph, const StopCheck& stop)
         // Fig. 6 8 % more nodes (71 864 instead of 66 846) against 30 537 -> 13 402 sole queries,
         // but Fig. 9 2.6x more (1.09 M instead of 413 k), and leaving out only cells beside
         // nothing higher than a step up did not win that back: the scan stays.
+        // The headings in a spread order (0, 90, 45, 135 degrees, ...): beside a straight edge the
+        // soles along it are the usable ones, found after a few queries instead of up to half of
+        // them (the result is the same in any order).
         const float cheap = bound;
         bound = kInf;
-        for (int h = 0; h < graph.distinctHeadings() && bound > cheap; ++h) {
+        for (std::size_t k = 0; k < scan_order.size() && bound > cheap; ++k) {
+          const int h = scan_order[k];
           // Near the map's border most headings leave the observed cells: no sole query for those.
           if (graph.evaluator().tooFewObserved(ix, iy, h, p.min_supported_fraction)) continue;
           const Foothold& f = graph.foothold(ix, iy, h);
@@ -205,7 +223,7 @@ void DijkstraHeuristic::seedLattice(FootstepGraph& graph, const GoalStance& goal
   // H(n) = least over the coarse successors n' of landing(n') + H(n'); at a node holding a pose near
   // its leg's goal foot, the closing step onto the other goal foot also ends the plan.
   const std::size_t cells = static_cast<std::size_t>(lsize_x_) * static_cast<std::size_t>(lsize_y_);
-  lattice_to_go_.assign(cells * static_cast<std::size_t>(group_count_) * 2, kInf);
+  lattice_to_go_.reset(cells * static_cast<std::size_t>(group_count_) * 2);
   lattice_done_.assign(lattice_to_go_.size(), false);
   settled_count_ = 0;
   heap_.clear();
@@ -229,7 +247,7 @@ void DijkstraHeuristic::seedLattice(FootstepGraph& graph, const GoalStance& goal
           if (!map.contains(t.ix, t.iy) || !graph.nearGoal(goal, graph.pose(t), leg)) continue;
           const std::size_t node = latticeNode(t.ix / lm_, t.iy / lm_, t.heading / heading_group_, leg);
           if (std::isinf(lattice_to_go_[node])) seeds.push_back(node);
-          if (close_cost < lattice_to_go_[node]) lattice_to_go_[node] = close_cost;
+          if (close_cost < lattice_to_go_[node]) lattice_to_go_.set(node, close_cost);
         }
       }
     }
@@ -493,7 +511,8 @@ bool DijkstraHeuristic::runLattice(FootstepGraph& graph, double time_budget, con
   // and any other node n has H(n) >= frontier - hs(n), a lower bound that keeps A* optimal.
   const auto started = std::chrono::steady_clock::now();
   const std::size_t cells = static_cast<std::size_t>(lsize_x_) * static_cast<std::size_t>(lsize_y_);
-  float* const to_go = lattice_to_go_.data();  // not reloaded after every push
+  // The values as codes (a lower cost has the larger code), not reloaded after every push.
+  std::uint32_t* const to_go = lattice_to_go_.codes();
   const float* const from_start = cell_start_.data();
   const float* const turn_start = turn_start_.data();
   const float* const landing = cell_landing_.data();
@@ -503,7 +522,7 @@ bool DijkstraHeuristic::runLattice(FootstepGraph& graph, double time_budget, con
   const bool body_on = body_step_ > 0.0f;
   const float* const safety_start = safety_start_.empty() ? nullptr : safety_start_.data();
   float plan = kInf;  // the least cost + H of the first steps so far
-  for (const auto& [first, cost] : first_steps_) plan = std::min(plan, cost + to_go[first]);
+  for (const auto& [first, cost] : first_steps_) plan = std::min(plan, cost + CostArray::value(to_go[first]));
   while (!heap_.empty()) {
     const auto [key, node] = heap_.top();
     if (!root_settled_ && key >= plan) {
@@ -518,7 +537,7 @@ bool DijkstraHeuristic::runLattice(FootstepGraph& graph, double time_budget, con
       heap_.orderTies(to_go);
       shell_.clear();
       for (const auto& [first, cost] : first_steps_) {
-        if (cost + to_go[first] <= plan) shell_.push_back(first);
+        if (cost + CostArray::value(to_go[first]) <= plan) shell_.push_back(first);
       }
       shell_key_ = key;
     }
@@ -549,13 +568,14 @@ bool DijkstraHeuristic::runLattice(FootstepGraph& graph, double time_budget, con
     if (lattice_done_[node]) continue;  // stale entry
     lattice_done_[node] = true;
     ++settled_count_;
-    const float value = to_go[node];
+    const float value = CostArray::value(to_go[node]);
     const std::size_t c = node % cells;
     const std::size_t plane = node / cells;
     const Leg leg = static_cast<Leg>(plane & 1u);
     const int group = static_cast<int>(plane >> 1);
     const float through = landingCost(graph, c, group) + value;  // a step landing on this node, then its H
     if (std::isinf(through)) continue;  // no usable sole to land on
+    const std::uint32_t through_code = CostArray::code(through);
     float z_node = 0.0f;
     bool z_known = false;
     const int cx = static_cast<int>(c % static_cast<std::size_t>(width));
@@ -570,7 +590,7 @@ bool DijkstraHeuristic::runLattice(FootstepGraph& graph, double time_budget, con
         if (px < 0 || py < 0 || px >= width || py >= height) continue;
       }
       const std::size_t from = static_cast<std::size_t>(static_cast<std::int64_t>(node) + step.node_delta);
-      if (through < to_go[from]) {
+      if (through_code > to_go[from]) {
         const std::size_t from_cell = static_cast<std::size_t>(static_cast<std::int64_t>(c) - step.dy * width - step.dx);
         // No sole can stand there: the forward search never asks for its value (the start feet's
         // nodes excepted: settling one of them sets the stop).
@@ -586,7 +606,7 @@ bool DijkstraHeuristic::runLattice(FootstepGraph& graph, double time_budget, con
           const float z_from = landingHeight(graph, from_cell, step.group, &usable);
           if (usable && !graph.stepHeightAllowed(z_from, z_node, step.forward)) continue;
         }
-        to_go[from] = through;
+        to_go[from] = through_code;
         if (first_cell[from_cell] && !root_settled_) {
           for (const auto& [first, cost] : first_steps_) {
             if (first == from) plan = std::min(plan, cost + through);

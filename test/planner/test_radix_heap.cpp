@@ -6,6 +6,7 @@
 #include <functional>
 #include <queue>
 #include <random>
+#include <vector>
 
 using safe_locomotion::planner::RadixHeap;
 
@@ -62,4 +63,33 @@ TEST(RadixHeap, AKeyBelowTheLastPoppedIsRaisedAndClearStartsOver) {
   heap.push(0.0f, 6);
   EXPECT_EQ(heap.top().second, 6u);
   EXPECT_FLOAT_EQ(heap.top().first, 0.0f);
+}
+
+TEST(RadixHeap, OrderedTiesPopLeastTieFirstAndKeysStayInOrder) {
+  // Once ties are ordered, entries of equal key pop by their tie value (least first), whether they
+  // were queued before the switch, moved down from a higher bucket, or pushed at the least key.
+  std::vector<std::uint32_t> tie = {5, 3, 9, 1, 7, 2, 8, 0};
+  RadixHeap heap;
+  heap.push(1.0f, 0);
+  heap.push(1.0f, 1);
+  heap.push(2.0f, 2);
+  heap.push(2.0f, 3);
+  heap.push(2.0f, 4);
+  EXPECT_EQ(heap.top().second, 1u);  // LIFO before the switch
+  heap.orderTies(tie.data());
+  EXPECT_EQ(heap.top().second, 1u);  // tie 3 before tie 5
+  heap.pop();
+  heap.push(1.0f, 5);                // tie 2, at the least key: first
+  EXPECT_EQ(heap.top().second, 5u);
+  heap.pop();
+  EXPECT_EQ(heap.top().second, 0u);
+  heap.pop();
+  heap.push(2.0f, 6);  // tie 8
+  std::vector<std::uint32_t> order;
+  while (!heap.empty()) {
+    EXPECT_FLOAT_EQ(heap.top().first, 2.0f);
+    order.push_back(heap.top().second);
+    heap.pop();
+  }
+  EXPECT_EQ(order, (std::vector<std::uint32_t>{3, 4, 6, 2}));  // ties 1, 7, 8, 9
 }

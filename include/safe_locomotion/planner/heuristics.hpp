@@ -30,6 +30,7 @@
 // s_k the cell costs at l_max spacing on the straight line from the foot to its goal foot.
 #pragma once
 
+#include "safe_locomotion/planner/cost_array.hpp"
 #include "safe_locomotion/planner/footstep_graph.hpp"
 #include "safe_locomotion/planner/radix_heap.hpp"
 #include "safe_locomotion/terrain/terrain_change.hpp"
@@ -268,7 +269,7 @@ class DijkstraHeuristic {
   /// predecessor (whose leg is the other one).
   std::vector<std::vector<CoarseStep>> coarse_predecessors_;
   int coarse_reach_{0};                   ///< largest |dx|, |dy| of a coarse step [lattice cells]
-  std::vector<float> lattice_to_go_;      ///< per coarse lattice node: H with landing cost 1 + w_s * s
+  CostArray lattice_to_go_;               ///< per coarse lattice node: H with landing cost 1 + w_s * s
   std::vector<bool> lattice_done_;        ///< settled nodes: lattice_to_go_ is exact there
   std::size_t settled_count_{0};          ///< set bits of lattice_done_
   RadixHeap heap_;                        ///< the search's queue: (H + hs, node), least first (keys never drop)

@@ -1,7 +1,7 @@
 // A monotone priority queue (radix heap) of non-negative float keys, for searches whose popped keys
 // never decrease (A* with a consistent heuristic): push O(1), pop amortised O(bits). Keys are
 // ordered by their IEEE bit patterns, which sort like the values for keys >= 0. Entries of equal
-// key pop last in, first out, or, once orderTies() is on, largest tie value first (a binary heap
+// key pop last in, first out, or, once orderTies() is on, least tie value first (a binary heap
 // over the entries of the least key only). ROS-free.
 #pragma once
 
@@ -26,9 +26,9 @@ class RadixHeap {
     last_ = 0;
     size_ = 0;
   }
-  /// From now on entries of equal key pop largest `tie[value]` first, the tie value read when the
+  /// From now on entries of equal key pop least `tie[value]` first, the tie value read when the
   /// entry joins the least key's entries (`tie` must outlive the queue's use; nullptr: LIFO again).
-  void orderTies(const float* tie) {
+  void orderTies(const std::uint32_t* tie) {
     if (tie_ == tie) return;
     if (tie_ != nullptr) {  // back to the plain bucket
       for (const auto& e : ordered_) buckets_[0].push_back({last_, e.second});
@@ -82,8 +82,9 @@ class RadixHeap {
     std::memcpy(&b, &key, sizeof b);
     return b;
   }
-  static bool tieLess(const std::pair<float, std::uint32_t>& a, const std::pair<float, std::uint32_t>& b) {
-    return a.first < b.first;
+  /// Heap order: the least tie on top.
+  static bool tieLess(const std::pair<std::uint32_t, std::uint32_t>& a, const std::pair<std::uint32_t, std::uint32_t>& b) {
+    return a.first > b.first;
   }
   static float keyOf(std::uint32_t b) {
     float key;
@@ -115,8 +116,8 @@ class RadixHeap {
   }
 
   std::array<std::vector<std::pair<std::uint32_t, std::uint32_t>>, 33> buckets_;
-  std::vector<std::pair<float, std::uint32_t>> ordered_;  ///< the least key's entries while ties are ordered: (tie, value)
-  const float* tie_{nullptr};
+  std::vector<std::pair<std::uint32_t, std::uint32_t>> ordered_;  ///< the least key's entries while ties are ordered: (tie, value)
+  const std::uint32_t* tie_{nullptr};
   std::uint32_t last_{0};
   std::size_t size_{0};
 };
