@@ -75,7 +75,7 @@ void FootstepGraph::setTerrain(const terrain::TerrainMap* map, const terrain::Sa
   corridor_.setMap(map);
   margin_.setMap(map);
   buildInvariance();
-  cache_index_.assign(map->cellCount() * static_cast<std::size_t>(parameters_.heading_count), kNotCached);
+  cache_index_.reset(map->cellCount() * static_cast<std::size_t>(parameters_.heading_count));
   cache_.clear();
   cached_version_ = map->version();
   cached_costs_ = costs.entries();

@@ -10,6 +10,7 @@
 // stance, and the goal test depends on the state only (no dependence on how it was reached).
 #pragma once
 
+#include "safe_locomotion/planner/cost_array.hpp"
 #include "safe_locomotion/planner/cost_function.hpp"
 #include "safe_locomotion/planner/footstep_model.hpp"
 #include "safe_locomotion/planner/index_hash_map.hpp"
@@ -92,12 +93,12 @@ class FootstepGraph {
     heading = distinctHeading(heading);
     const std::size_t key = map_->index(ix, iy) * static_cast<std::size_t>(parameters_.heading_count) +
                             static_cast<std::size_t>(heading);
-    std::uint32_t& slot = cache_index_[key];
-    if (slot == kNotCached) {
-      slot = static_cast<std::uint32_t>(cache_.size());
+    std::uint32_t& slot = cache_index_[key];  // its place in cache_ + 1; 0: not evaluated yet
+    if (slot == 0) {
       cache_.push_back(evaluate(ix, iy, heading));
+      slot = static_cast<std::uint32_t>(cache_.size());
     }
-    return cache_[slot];
+    return cache_[slot - 1];
   }
   /// The foothold at a lattice pose: the cached one when evaluated before, else evaluated without
   /// filling the cache (for scans over many poses that the search would mostly never use).
@@ -106,7 +107,7 @@ class FootstepGraph {
     const std::size_t key = map_->index(ix, iy) * static_cast<std::size_t>(parameters_.heading_count) +
                             static_cast<std::size_t>(heading);
     const std::uint32_t slot = cache_index_[key];
-    return slot == kNotCached ? evaluate(ix, iy, heading) : cache_[slot];
+    return slot == 0 ? evaluate(ix, iy, heading) : cache_[slot - 1];
   }
   /// Headings whose soles differ: a sole centred on its cell covers the same cells at h and h + pi
   /// (the rectangle is point-symmetric about its centre), so with an even heading count one query
@@ -218,13 +219,13 @@ class FootstepGraph {
   std::map<std::string, double> cached_costs_;
   std::uint64_t stamp_{0};
   std::uint64_t id_{0};
-  /// Dense index (cell x heading) into cache_; kNotCached where not evaluated. 4 bytes per lattice
-  /// pose (23 MB for an 8 m x 8 m map at 0.02 m and 36 headings), one memory access per query.
-  std::vector<std::uint32_t> cache_index_;
+  /// Dense index (cell x heading) into cache_, + 1 (0 where not evaluated). 4 bytes per lattice
+  /// pose (23 MB for an 8 m x 8 m map at 0.02 m and 36 headings; zeroed pages, so a new map version
+  /// maps only the pages its queries write), one memory access per query.
+  ZeroedWords cache_index_;
   /// True when the sole grown by obstacle_margin at (ix, iy, heading) meets terrain above the foothold `g`.
   bool obstructed(int ix, int iy, int heading, const terrain::SoleGeometry& g) const;
   std::vector<Foothold> cache_;
-  static constexpr std::uint32_t kNotCached = 0xFFFFFFFFu;
   double time_terrain_{0.0};
   double time_safety_{0.0};
   std::uint32_t evaluations_{0};
