@@ -1,6 +1,7 @@
 #include "safe_locomotion/planner/lattice_successors.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
 #include <set>
@@ -30,19 +31,31 @@ LatticeSuccessors::LatticeSuccessors(const FootstepModel& model, double resoluti
         const int dh = static_cast<int>(std::lround(side * step.turn / dtheta));
         const double fx = wx / resolution;
         const double fy = wy / resolution;
-        double best = std::numeric_limits<double>::infinity();
-        int best_x = 0, best_y = 0;
+        // The nearest of the four surrounding lattice poses that is within the limits: the
+        // candidates by distance (ties in their scan order), the limits (a sole-rectangle gap
+        // test among them, most of a fresh planner's table) checked until one passes.
+        struct Candidate {
+          double error;
+          int x, y;
+        };
+        std::array<Candidate, 4> candidates;
+        std::size_t n = 0;
         for (int cx : {static_cast<int>(std::floor(fx)), static_cast<int>(std::ceil(fx))}) {
           for (int cy : {static_cast<int>(std::floor(fy)), static_cast<int>(std::ceil(fy))}) {
-            const FootPose2D pose{cx * resolution, cy * resolution, (h + dh) * dtheta};
-            if (!withinStepLimits(model, stance, pose, swing)) continue;
-            const double error = std::hypot(cx - fx, cy - fy);
-            if (error < best) {
-              best = error;
-              best_x = cx;
-              best_y = cy;
-            }
+            candidates[n++] = {std::hypot(cx - fx, cy - fy), cx, cy};
           }
+        }
+        std::stable_sort(candidates.begin(), candidates.end(),
+                         [](const Candidate& a, const Candidate& b) { return a.error < b.error; });
+        double best = std::numeric_limits<double>::infinity();
+        int best_x = 0, best_y = 0;
+        for (const Candidate& candidate : candidates) {
+          const FootPose2D pose{candidate.x * resolution, candidate.y * resolution, (h + dh) * dtheta};
+          if (!withinStepLimits(model, stance, pose, swing)) continue;
+          best = candidate.error;
+          best_x = candidate.x;
+          best_y = candidate.y;
+          break;
         }
         if (!std::isfinite(best) || !seen.insert({best_x, best_y, dh}).second) continue;
         list.push_back({static_cast<std::int16_t>(best_x), static_cast<std::int16_t>(best_y), static_cast<std::int16_t>(dh),
