@@ -18,10 +18,13 @@
 // whose edges are the real lattice successors mapped onto coarse nodes (every fine step from any
 // pose of a coarse node lands in one of the dilated coarse targets), each landing costing
 // 1 + w_s * (least safety bound of a usable sole in the target cell). It sees the headings (turning
-// towards a detour costs steps). It is an A* from the goal towards the start feet (keyed by H plus
-// the combined bound from the start), so it settles only the nodes near the plans worth having,
-// each with its exact H; the others get the frontier bound, and the planner extends the search
-// when it reaches one (extendTo). Settled values are cached per (terrain, goal).
+// towards a detour costs steps). It is an A* from the goal towards the start feet, keyed by H plus
+// a consistent bound of the cost from the start (the largest of the combined grid bound run from
+// the start, the turning bound, and the body-point bound plus the safety sum from the start), so it
+// settles only the nodes near the plans worth having, each with its exact H. It stops when its
+// least key reaches the plan's cost (over the forward search's real first steps), once the first
+// steps carrying that cost are settled; the others get the frontier bound, and the planner extends
+// the search for a node it reaches (extendFor). Settled values are cached per (terrain, goal).
 // h = max(n_min + safety(p), combined(p), chain_leg(p) + chain_other(q), lattice(state)). It depends
 // on the parent foot through n_min, so it is not consistent in the strict sense; docs/planner.md
 // discusses this.
