@@ -42,7 +42,27 @@ template <typename T, typename Reduce>
 void slidingReduce(const std::vector<T>& src, std::vector<T>* dst, int nx, int ny, int k, bool along_x, T outside,
                    Reduce reduce) {
   dst->resize(src.size());
-  const std::ptrdiff_t stride = along_x ? 1 : nx;
+  if (!along_x) {
+    // Along y row by row: each output row is its own source row reduced with the 2k others, in
+    // contiguous sweeps (the column order read a new cache line per tap). The same operands as
+    // along x; these reductions (min, max, NaN operands skipped) do not depend on their order.
+    for (int iy = 0; iy < ny; ++iy) {
+      T* out = dst->data() + static_cast<std::size_t>(iy) * nx;
+      std::copy(src.begin() + static_cast<std::ptrdiff_t>(iy) * nx, src.begin() + static_cast<std::ptrdiff_t>(iy + 1) * nx, out);
+      for (int d = -k; d <= k; ++d) {
+        const int j = iy + d;
+        if (d == 0) continue;
+        if (j < 0 || j >= ny) {
+          for (int ix = 0; ix < nx; ++ix) out[ix] = reduce(out[ix], outside);
+        } else {
+          const T* row = src.data() + static_cast<std::size_t>(j) * nx;
+          for (int ix = 0; ix < nx; ++ix) out[ix] = reduce(out[ix], row[ix]);
+        }
+      }
+    }
+    return;
+  }
+  const std::ptrdiff_t stride = 1;
   for (int iy = 0; iy < ny; ++iy) {
     for (int ix = 0; ix < nx; ++ix) {
       const std::size_t i = static_cast<std::size_t>(iy) * nx + ix;
