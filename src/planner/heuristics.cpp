@@ -506,9 +506,10 @@ float DijkstraHeuristic::landingCost(FootstepGraph& graph, std::size_t cell, int
 
 bool DijkstraHeuristic::runLattice(FootstepGraph& graph, double time_budget, const StopCheck& stop) {
   // A* backwards from the goal towards the start feet, keyed by H + hs (consistent), so every node
-  // it settles has its exact H. It stops once the frontier's key exceeds the plan's cost (the start
-  // nodes' H) by kStopMargin: the nodes of every plan within that margin of the best are settled,
-  // and any other node n has H(n) >= frontier - hs(n), a lower bound that keeps A* optimal.
+  // it settles has its exact H. Its first run stops when the least key reaches the plan's cost (over
+  // the forward search's first steps) and the first steps carrying it are settled; extendTo() and
+  // extendFor() stop past a key, or once a node is settled. Any node n not settled has
+  // H(n) >= frontier - hs(n), a lower bound that keeps A* optimal.
   const auto started = std::chrono::steady_clock::now();
   const std::size_t cells = static_cast<std::size_t>(lsize_x_) * static_cast<std::size_t>(lsize_y_);
   // The values as codes (a lower cost has the larger code), not reloaded after every push.
