@@ -18,9 +18,6 @@ constexpr int kHeadingsPerGroup = 1;
 /// Most nodes of the lattice Dijkstra (4 bytes each, plus its queue): the 8 m x 8 m map at 0.02 m
 /// with 36 headings has 11.5 M.
 constexpr std::size_t kMaxLatticeNodes = std::size_t{1} << 24;
-/// How far past the plan's cost the lattice search settles nodes [-]: the forward search then sees
-/// exact values on every plan within two steps of the best, and only lower bounds beyond.
-constexpr float kStopMargin = 0.5f;
 
 int floorDiv(int a, int b) { return a >= 0 ? a / b : -((-a + b - 1) / b); }
 
@@ -76,6 +73,20 @@ bool DijkstraHeuristic::buildLevels(FootstepGraph& graph, const StopCheck& stop)
   group_block_.assign(cell_landing_.size(), kNoBlock);
   group_landing_.clear();
   // Levels: the map cells of each coarse cell grouped by their lower bound of the safety cost.
+  // Distinct headings spread out: each step of the scan halves the largest gap left.
+  std::vector<int> scan_order;
+  {
+    const int distinct = graph.distinctHeadings();
+    std::vector<std::uint8_t> taken(static_cast<std::size_t>(distinct), 0);
+    for (int step = distinct; scan_order.size() < static_cast<std::size_t>(distinct); step = std::max(1, step / 2)) {
+      for (int h = 0; h < distinct; h += step) {
+        if (!taken[static_cast<std::size_t>(h)]) {
+          taken[static_cast<std::size_t>(h)] = 1;
+          scan_order.push_back(h);
+        }
+      }
+    }
+  }
   const float c_max = static_cast<float>(p.max_safety_cost);
   const float w_s = static_cast<float>(p.safety_weight);
   for (int iy = 0; iy < fine_y_; ++iy) {
@@ -92,11 +103,18 @@ bool DijkstraHeuristic::buildLevels(FootstepGraph& graph, const StopCheck& stop)
       } else {
         // Elsewhere (object borders) the least cost of a usable sole over the headings, stopping
         // at the first that reaches the cheap bound: with the cheap bound alone the rims of the
-        // footholds, where no sole fits, count as landings; the bound from the start then hops
-        // across them and the lattice search settles 3x more nodes (Fig. 6: 260 k instead of 87 k).
+        // footholds, where no sole fits, count as landings and the bound from the start hops
+        // across them. Now that the lattice search's key holds the body-point bound, that costs
+        // Fig. 6 8 % more nodes (71 864 instead of 66 846) against 30 537 -> 13 402 sole queries,
+        // but Fig. 9 2.6x more (1.09 M instead of 413 k), and leaving out only cells beside
+        // nothing higher than a step up did not win that back: the scan stays.
+        // The headings in a spread order (0, 90, 45, 135 degrees, ...): beside a straight edge the
+        // soles along it are the usable ones, found after a few queries instead of up to half of
+        // them (the result is the same in any order).
         const float cheap = bound;
         bound = kInf;
-        for (int h = 0; h < graph.distinctHeadings() && bound > cheap; ++h) {
+        for (std::size_t k = 0; k < scan_order.size() && bound > cheap; ++k) {
+          const int h = scan_order[k];
           // Near the map's border most headings leave the observed cells: no sole query for those.
           if (graph.evaluator().tooFewObserved(ix, iy, h, p.min_supported_fraction)) continue;
           const Foothold& f = graph.foothold(ix, iy, h);
@@ -193,6 +211,7 @@ void DijkstraHeuristic::buildCoarseSteps(const FootstepGraph& graph) {
       }
     }
   }
+  buildBodyPoint(graph);
   // In memory order: the relaxations of one node then sweep its neighbourhood forwards.
   for (std::vector<CoarseStep>& steps : coarse_predecessors_) {
     std::sort(steps.begin(), steps.end(),
@@ -204,7 +223,7 @@ void DijkstraHeuristic::seedLattice(FootstepGraph& graph, const GoalStance& goal
   // H(n) = least over the coarse successors n' of landing(n') + H(n'); at a node holding a pose near
   // its leg's goal foot, the closing step onto the other goal foot also ends the plan.
   const std::size_t cells = static_cast<std::size_t>(lsize_x_) * static_cast<std::size_t>(lsize_y_);
-  lattice_to_go_.assign(cells * static_cast<std::size_t>(group_count_) * 2, kInf);
+  lattice_to_go_.reset(cells * static_cast<std::size_t>(group_count_) * 2);
   lattice_done_.assign(lattice_to_go_.size(), false);
   settled_count_ = 0;
   heap_.clear();
@@ -228,7 +247,7 @@ void DijkstraHeuristic::seedLattice(FootstepGraph& graph, const GoalStance& goal
           if (!map.contains(t.ix, t.iy) || !graph.nearGoal(goal, graph.pose(t), leg)) continue;
           const std::size_t node = latticeNode(t.ix / lm_, t.iy / lm_, t.heading / heading_group_, leg);
           if (std::isinf(lattice_to_go_[node])) seeds.push_back(node);
-          if (close_cost < lattice_to_go_[node]) lattice_to_go_[node] = close_cost;
+          if (close_cost < lattice_to_go_[node]) lattice_to_go_.set(node, close_cost);
         }
       }
     }
@@ -250,14 +269,16 @@ void DijkstraHeuristic::rebuildHeap() {
   }
 }
 
-void DijkstraHeuristic::boundFromStart(FootstepGraph& graph, const std::array<FootPose2D, 2>& start) {
+bool DijkstraHeuristic::boundFromStart(FootstepGraph& graph, const std::array<FootPose2D, 2>& start,
+                                       const StopCheck& stop) {
+  have_start_ = false;
   // hs(cell): a lower bound of the cost of the landings from the start feet up to one in the cell.
   // The level Dijkstra seeded at the start feet counts a chain's landings from the seed's on and
   // without the last one's; adding the last landing and taking off the dearest seed's gives a
   // bound that is consistent along the lattice's steps (each a hop <= R1 between levels).
   const Eigen::Vector2d feet[2] = {{start[0].x, start[0].y}, {start[1].x, start[1].y}};
   std::vector<float> from_start;
-  solve(one_step_reach_, feet, 2, 1.0f, &from_start);
+  if (!solve(one_step_reach_, feet, 2, 1.0f, &from_start, stop)) return false;
   float seed_landing = 1.0f;
   const std::size_t coarse = static_cast<std::size_t>(size_x_) * static_cast<std::size_t>(size_y_);
   for (std::size_t c = 0; c < coarse; ++c) {
@@ -266,6 +287,13 @@ void DijkstraHeuristic::boundFromStart(FootstepGraph& graph, const std::array<Fo
       if (from_start[node] == 0.0f) seed_landing = std::max(seed_landing, 1.0f + level_cost_[node]);
     }
   }
+  // The same for the safety sum alone (landings cost w_s s): added to the body-point bound, which
+  // counts landings only. Same seeds, the dearest seed's safety taken off.
+  std::vector<float> safety_from_start;
+  const bool body = !body_offset_.empty() && graph.parameters().safety_weight > 0.0;
+  if (body && !solve(one_step_reach_, feet, 2, 0.0f, &safety_from_start, stop)) return false;
+  const float seed_safety = seed_landing - 1.0f;
+  safety_start_.assign(body ? static_cast<std::size_t>(lsize_x_) * static_cast<std::size_t>(lsize_y_) : 0, kInf);
   cell_start_.assign(static_cast<std::size_t>(lsize_x_) * static_cast<std::size_t>(lsize_y_), kInf);
   for (int iy = 0; iy < fine_y_; ++iy) {
     for (int ix = 0; ix < fine_x_; ++ix) {
@@ -276,6 +304,10 @@ void DijkstraHeuristic::boundFromStart(FootstepGraph& graph, const std::array<Fo
       const float bound = std::max(0.0f, from_start[node] + 1.0f + level_cost_[node] - seed_landing);
       float& cell = cell_start_[static_cast<std::size_t>(iy / lm_) * lsize_x_ + ix / lm_];
       cell = std::min(cell, bound);
+      if (body && !std::isinf(safety_from_start[node])) {
+        float& safety = safety_start_[static_cast<std::size_t>(iy / lm_) * lsize_x_ + ix / lm_];
+        safety = std::min(safety, std::max(0.0f, safety_from_start[node] + level_cost_[node] - seed_safety));
+      }
     }
   }
   // Turning: consecutive footholds differ in heading by at most the successor table's largest turn
@@ -309,10 +341,123 @@ void DijkstraHeuristic::boundFromStart(FootstepGraph& graph, const std::array<Fo
     root_nodes_[static_cast<std::size_t>(leg)] =
         on ? latticeNode(state.ix / lm_, state.iy / lm_, state.heading / heading_group_, leg) : kNoNode;
   }
+  // The first steps the forward search can take from the real (off-lattice) start feet, with their
+  // costs: the plan's cost is the least of cost + H over them (the start feet's lattice nodes stand
+  // up to half a cell and half a heading bin off and may step where the real feet cannot).
+  first_steps_.clear();
+  first_cell_.assign(static_cast<std::size_t>(lsize_x_) * static_cast<std::size_t>(lsize_y_), 0);
+  for (Leg leg : {Leg::kLeft, Leg::kRight}) {
+    const FootPose2D& foot = start[static_cast<std::size_t>(leg)];
+    const float z = graph.footholdAt(foot).z;
+    graph.forEachStartSuccessor(foot, leg, z, [&](const LatticeState& s, const Foothold&, double cost) {
+      first_steps_.push_back({latticeNode(s.ix / lm_, s.iy / lm_, s.heading / heading_group_, s.leg), static_cast<float>(cost)});
+      first_cell_[static_cast<std::size_t>(s.iy / lm_) * lsize_x_ + s.ix / lm_] = 1;
+    });
+  }
+  bodyFromStart(start);
   stop_key_ = kInf;
   root_settled_ = false;
+  shell_key_ = -1.0f;
   have_start_ = true;
   last_start_ = start;
+  return true;
+}
+
+void DijkstraHeuristic::buildBodyPoint(const FootstepGraph& graph) {
+  // A point fixed in each foot's frame, ox ahead and oy towards the other foot, moves by at most
+  // D cells over any lattice step (the snapped table at every heading): the one with the least D.
+  body_step_ = 0.0f;
+  body_offset_.clear();
+  if (lm_ != 1 || heading_group_ != 1) return;
+  const LatticeSuccessors& successors = graph.successors();
+  const int headings = successors.headingCount();
+  const double res = fine_resolution_;
+  std::vector<double> cosine(static_cast<std::size_t>(headings)), sine(static_cast<std::size_t>(headings));
+  for (int h = 0; h < headings; ++h) {
+    cosine[static_cast<std::size_t>(h)] = std::cos(2.0 * M_PI * h / headings);
+    sine[static_cast<std::size_t>(h)] = std::sin(2.0 * M_PI * h / headings);
+  }
+  const auto offset = [&](int h, Leg leg, double ox, double oy, double* x, double* y) {
+    h = (h % headings + headings) % headings;
+    const double side = leg == Leg::kLeft ? -1.0 : 1.0;  // the other foot lies to the left foot's right
+    *x = (cosine[static_cast<std::size_t>(h)] * ox - sine[static_cast<std::size_t>(h)] * side * oy) / res;
+    *y = (sine[static_cast<std::size_t>(h)] * ox + cosine[static_cast<std::size_t>(h)] * side * oy) / res;
+  };
+  const auto largestMove = [&](double ox, double oy) {
+    double largest = 0.0;
+    for (int h = 0; h < headings; ++h) {
+      for (Leg swing : {Leg::kLeft, Leg::kRight}) {
+        double px, py;
+        offset(h, otherLeg(swing), ox, oy, &px, &py);
+        for (const LatticeStep& step : successors.steps(h, swing)) {
+          double nx, ny;
+          offset(h + step.dheading, swing, ox, oy, &nx, &ny);
+          const double mx = step.dx + nx - px, my = step.dy + ny - py;
+          largest = std::max(largest, mx * mx + my * my);
+        }
+      }
+    }
+    return std::sqrt(largest);
+  };
+  double best = std::numeric_limits<double>::infinity();
+  for (double ox = 0.0; ox <= 0.061; ox += 0.02) {
+    for (double oy = 0.06; oy <= 0.141; oy += 0.02) {
+      const double move = largestMove(ox, oy);
+      if (move < best - 1e-9) {
+        best = move;
+        body_ox_ = ox;
+        body_oy_ = oy;
+      }
+    }
+  }
+  body_offset_.assign(static_cast<std::size_t>(group_count_) * 2 * 2, 0.0f);
+  for (int h = 0; h < headings; ++h) {
+    for (Leg leg : {Leg::kLeft, Leg::kRight}) {
+      double x, y;
+      offset(h, leg, body_ox_, body_oy_, &x, &y);
+      const std::size_t plane = static_cast<std::size_t>(h) * 2 + static_cast<std::size_t>(leg);
+      body_offset_[plane * 2] = static_cast<float>(x + 0.5);  // from the cell's index to its centre
+      body_offset_[plane * 2 + 1] = static_cast<float>(y + 0.5);
+    }
+  }
+  body_move_ = static_cast<float>(best);
+}
+
+void DijkstraHeuristic::bodyFromStart(const std::array<FootPose2D, 2>& start) {
+  // Over the first step from a real start foot the point moves by at most D + slack (measured on
+  // the first steps themselves): k landings from the start move it at most slack + k D, so a foot
+  // whose point lies d from the start foot's needs ceil((d - slack) / D) landings (each costs
+  // >= 1). Consistent along every lattice step (it grows by at most 1), like the cell and turning
+  // bounds it is combined with.
+  body_step_ = 0.0f;
+  if (body_offset_.empty()) return;
+  const double res = fine_resolution_;
+  double start_point[2][2];
+  for (Leg leg : {Leg::kLeft, Leg::kRight}) {
+    const FootPose2D& foot = start[static_cast<std::size_t>(leg)];
+    const double side = leg == Leg::kLeft ? -1.0 : 1.0;
+    const double c = std::cos(foot.yaw), s = std::sin(foot.yaw);
+    start_point[static_cast<std::size_t>(leg)][0] = (foot.x - origin_.x() + c * body_ox_ - s * side * body_oy_) / res;
+    start_point[static_cast<std::size_t>(leg)][1] = (foot.y - origin_.y() + s * body_ox_ + c * side * body_oy_) / res;
+  }
+  double first = body_move_;
+  const std::size_t cells = static_cast<std::size_t>(lsize_x_) * static_cast<std::size_t>(lsize_y_);
+  for (const auto& first_step : first_steps_) {
+    const std::size_t node = first_step.first;
+    const std::size_t cell = node % cells;
+    const std::size_t plane = node / cells;
+    const Leg swing = static_cast<Leg>(plane & 1u);
+    const double* from = start_point[static_cast<std::size_t>(otherLeg(swing))];
+    const double bx = static_cast<double>(cell % static_cast<std::size_t>(lsize_x_)) + body_offset_[plane * 2];
+    const double by = static_cast<double>(cell / static_cast<std::size_t>(lsize_x_)) + body_offset_[plane * 2 + 1];
+    first = std::max(first, std::hypot(bx - from[0], by - from[1]));
+  }
+  for (int i = 0; i < 2; ++i) {
+    body_start_[2 * i] = static_cast<float>(start_point[i][0]);
+    body_start_[2 * i + 1] = static_cast<float>(start_point[i][1]);
+  }
+  body_slack_ = static_cast<float>(first - body_move_) + 1e-3f;  // and float rounding
+  body_step_ = body_move_;
 }
 
 float DijkstraHeuristic::landingHeight(FootstepGraph& graph, std::size_t cell, int heading, bool* usable) const {
@@ -361,20 +506,56 @@ float DijkstraHeuristic::landingCost(FootstepGraph& graph, std::size_t cell, int
 
 bool DijkstraHeuristic::runLattice(FootstepGraph& graph, double time_budget, const StopCheck& stop) {
   // A* backwards from the goal towards the start feet, keyed by H + hs (consistent), so every node
-  // it settles has its exact H. It stops once the frontier's key exceeds the plan's cost (the start
-  // nodes' H) by kStopMargin: the nodes of every plan within that margin of the best are settled,
-  // and any other node n has H(n) >= frontier - hs(n), a lower bound that keeps A* optimal.
+  // it settles has its exact H. Its first run stops when the least key reaches the plan's cost (over
+  // the forward search's first steps) and the first steps carrying it are settled; extendTo() and
+  // extendFor() stop past a key, or once a node is settled. Any node n not settled has
+  // H(n) >= frontier - hs(n), a lower bound that keeps A* optimal.
   const auto started = std::chrono::steady_clock::now();
   const std::size_t cells = static_cast<std::size_t>(lsize_x_) * static_cast<std::size_t>(lsize_y_);
-  float* const to_go = lattice_to_go_.data();  // not reloaded after every push
+  // The values as codes (a lower cost has the larger code), not reloaded after every push.
+  std::uint32_t* const to_go = lattice_to_go_.codes();
   const float* const from_start = cell_start_.data();
   const float* const turn_start = turn_start_.data();
   const float* const landing = cell_landing_.data();
   const int width = lsize_x_, height = lsize_y_;
   std::size_t pops = 0;
+  const std::uint8_t* const first_cell = first_cell_.data();
+  const bool body_on = body_step_ > 0.0f;
+  const float* const safety_start = safety_start_.empty() ? nullptr : safety_start_.data();
+  float plan = kInf;  // the least cost + H of the first steps so far
+  for (const auto& [first, cost] : first_steps_) plan = std::min(plan, cost + CostArray::value(to_go[first]));
   while (!heap_.empty()) {
     const auto [key, node] = heap_.top();
-    if (key > stop_key_) {
+    if (!root_settled_ && key >= plan) {
+      // The plan's cost is the least over the forward search's first steps of their cost + H
+      // (tentative; `plan`, kept as they are reached). Every key below this one is settled, so no
+      // first step can do better: the search stops here, before the nodes of this key (on a free
+      // floor a whole ring of them, most on no good plan), but for the first steps that carry the
+      // plan's cost (their successors on the plan are settled already): the forward search needs
+      // their exact values, and a frontier bound there would tie with the plan's f. Ties pop
+      // largest H first from here on, so those (next to the start) come first.
+      root_settled_ = true;
+      heap_.orderTies(to_go);
+      shell_.clear();
+      for (const auto& [first, cost] : first_steps_) {
+        if (cost + CostArray::value(to_go[first]) <= plan) shell_.push_back(first);
+      }
+      shell_key_ = key;
+    }
+    if (shell_key_ >= 0.0f) {
+      bool done = key > shell_key_;
+      if (!done) {
+        done = true;
+        for (const std::size_t first : shell_) done = done && lattice_done_[first];
+      }
+      if (done) {
+        shell_key_ = -1.0f;
+        stop_key_ = -kInf;
+        frontier_ = key;
+        return true;
+      }
+    }
+    if (key > stop_key_ || (target_ != kNoNode && lattice_done_[target_])) {
       frontier_ = key;
       return true;
     }
@@ -388,17 +569,14 @@ bool DijkstraHeuristic::runLattice(FootstepGraph& graph, double time_budget, con
     if (lattice_done_[node]) continue;  // stale entry
     lattice_done_[node] = true;
     ++settled_count_;
-    const float value = to_go[node];
-    if (!root_settled_ && (node == root_nodes_[0] || node == root_nodes_[1])) {
-      root_settled_ = true;  // the first start node settled gives the plan's cost
-      stop_key_ = value + kStopMargin;
-    }
+    const float value = CostArray::value(to_go[node]);
     const std::size_t c = node % cells;
     const std::size_t plane = node / cells;
     const Leg leg = static_cast<Leg>(plane & 1u);
     const int group = static_cast<int>(plane >> 1);
     const float through = landingCost(graph, c, group) + value;  // a step landing on this node, then its H
     if (std::isinf(through)) continue;  // no usable sole to land on
+    const std::uint32_t through_code = CostArray::code(through);
     float z_node = 0.0f;
     bool z_known = false;
     const int cx = static_cast<int>(c % static_cast<std::size_t>(width));
@@ -413,7 +591,7 @@ bool DijkstraHeuristic::runLattice(FootstepGraph& graph, double time_budget, con
         if (px < 0 || py < 0 || px >= width || py >= height) continue;
       }
       const std::size_t from = static_cast<std::size_t>(static_cast<std::int64_t>(node) + step.node_delta);
-      if (through < to_go[from]) {
+      if (through_code > to_go[from]) {
         const std::size_t from_cell = static_cast<std::size_t>(static_cast<std::int64_t>(c) - step.dy * width - step.dx);
         // No sole can stand there: the forward search never asks for its value (the start feet's
         // nodes excepted: settling one of them sets the stop).
@@ -429,8 +607,19 @@ bool DijkstraHeuristic::runLattice(FootstepGraph& graph, double time_budget, con
           const float z_from = landingHeight(graph, from_cell, step.group, &usable);
           if (usable && !graph.stepHeightAllowed(z_from, z_node, step.forward)) continue;
         }
-        to_go[from] = through;
-        const float start_bound = std::max(from_start[from_cell], turn_start[step.group]);
+        to_go[from] = through_code;
+        if (first_cell[from_cell] && !root_settled_) {
+          for (const auto& [first, cost] : first_steps_) {
+            if (first == from) plan = std::min(plan, cost + through);
+          }
+        }
+        float start_bound = std::max(from_start[from_cell], turn_start[step.group]);
+        if (body_on) {
+          start_bound = std::max(start_bound, bodyBound(cx - step.dx, cy - step.dy,
+                                                        static_cast<std::size_t>(step.group) * 2 +
+                                                            static_cast<std::size_t>(otherLeg(leg))) +
+                                                  (safety_start != nullptr ? safety_start[from_cell] : 0.0f));
+        }
         if (std::isinf(start_bound)) continue;  // the start cannot reach it: never needed
         heap_.push(through + start_bound, static_cast<std::uint32_t>(from));
       }
@@ -441,9 +630,28 @@ bool DijkstraHeuristic::runLattice(FootstepGraph& graph, double time_budget, con
 }
 
 void DijkstraHeuristic::extendTo(FootstepGraph& graph, float key, double time_budget, const StopCheck& stop) {
-  if (lattice_to_go_.empty() || heap_.empty() || key + kStopMargin <= stop_key_) return;
-  stop_key_ = key + kStopMargin;
+  if (lattice_to_go_.empty() || heap_.empty() || frontier_ > key) return;
+  stop_key_ = key;
   lattice_complete_ = runLattice(graph, time_budget, stop);
+  stop_key_ = -kInf;  // a later call goes on from the frontier
+}
+
+void DijkstraHeuristic::extendFor(FootstepGraph& graph, const LatticeState& state, float h, double time_budget,
+                                  const StopCheck& stop) {
+  if (lattice_to_go_.empty() || heap_.empty() || state.ix < 0 || state.iy < 0 || state.ix >= fine_x_ ||
+      state.iy >= fine_y_) {
+    return;
+  }
+  const std::size_t node = latticeNode(state.ix / lm_, state.iy / lm_, state.heading / heading_group_, state.leg);
+  if (lattice_done_[node]) return;
+  // Its bound frontier - hs exceeds h once the frontier passes h + hs; settled before that, it is exact.
+  const float needed = h + startBound(node);
+  if (frontier_ > needed) return;
+  stop_key_ = needed;
+  target_ = node;
+  lattice_complete_ = runLattice(graph, time_budget, stop);
+  target_ = kNoNode;
+  stop_key_ = -kInf;
 }
 
 bool DijkstraHeuristic::build(FootstepGraph& graph, const GoalStance& goal, const std::array<FootPose2D, 2>& start,
@@ -470,7 +678,7 @@ bool DijkstraHeuristic::build(FootstepGraph& graph, const GoalStance& goal, cons
     if (lattice) {
       // Settled values stay exact; a new start only re-keys the rest and moves the stop.
       if (!have_start_ || !sameFeet(start, last_start_)) {
-        boundFromStart(graph, start);
+        if (!boundFromStart(graph, start, stop)) return false;
         rebuildHeap();
       }
       lattice_complete_ = runLattice(graph, lattice_time_budget, stop);
@@ -487,14 +695,18 @@ bool DijkstraHeuristic::build(FootstepGraph& graph, const GoalStance& goal, cons
   // Backward Dijkstras over the levels: one-step chains to either goal foot (safety only, and steps
   // with safety), and each foot's own two-step chain to its goal foot (steps with safety).
   const Eigen::Vector2d both[2] = {goal_[0], goal_[1]};
-  solve(one_step_reach_, both, 2, 0.0f, &safety_to_go_);
-  solve(one_step_reach_, both, 2, 1.0f, &combined_to_go_);
+  // Each can take tens of ms on a big map: the stop check interrupts them (nothing is kept then).
+  have_goal_ = false;
+  if (!solve(one_step_reach_, both, 2, 0.0f, &safety_to_go_, stop) ||
+      !solve(one_step_reach_, both, 2, 1.0f, &combined_to_go_, stop)) {
+    return false;
+  }
   for (Leg leg : {Leg::kLeft, Leg::kRight}) {
     const auto i = static_cast<std::size_t>(leg);
-    solve(two_step_reach_, &goal_[i], 1, 1.0f, &chain_to_go_[i]);
+    if (!solve(two_step_reach_, &goal_[i], 1, 1.0f, &chain_to_go_[i], stop)) return false;
   }
   if (lattice) {
-    boundFromStart(graph, start);
+    if (!boundFromStart(graph, start, stop)) return false;
     seedLattice(graph, goal);
     lattice_complete_ = runLattice(graph, lattice_time_budget, stop);
   } else {
@@ -506,8 +718,8 @@ bool DijkstraHeuristic::build(FootstepGraph& graph, const GoalStance& goal, cons
   return true;
 }
 
-void DijkstraHeuristic::solve(double reach_radius, const Eigen::Vector2d* goals, int goal_count, float step,
-                              std::vector<float>* cost_to_go) const {
+bool DijkstraHeuristic::solve(double reach_radius, const Eigen::Vector2d* goals, int goal_count, float step,
+                              std::vector<float>* cost_to_go, const StopCheck& stop) const {
   const std::size_t cells = static_cast<std::size_t>(size_x_) * static_cast<std::size_t>(size_y_);
   const std::size_t nodes = cells * kLevels;
   // Coarse cells that can hold two boxes within the reach of each other.
@@ -548,7 +760,9 @@ void DijkstraHeuristic::solve(double reach_radius, const Eigen::Vector2d* goals,
     }
   }
   const float reach_limit = static_cast<float>(reach_radius + 1e-6);
+  std::size_t pops = 0;
   while (!queue.empty()) {
+    if ((++pops & 255u) == 0 && stop && stop()) return false;  // a few hundred us between checks
     const auto [d, node] = queue.top();
     queue.pop();
     if (d > reach[node]) continue;
@@ -570,6 +784,7 @@ void DijkstraHeuristic::solve(double reach_radius, const Eigen::Vector2d* goals,
       }
     }
   }
+  return true;
 }
 
 double DijkstraHeuristic::lookup(const std::vector<float>& grid, double x, double y) const {

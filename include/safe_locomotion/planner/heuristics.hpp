@@ -18,10 +18,13 @@
 // whose edges are the real lattice successors mapped onto coarse nodes (every fine step from any
 // pose of a coarse node lands in one of the dilated coarse targets), each landing costing
 // 1 + w_s * (least safety bound of a usable sole in the target cell). It sees the headings (turning
-// towards a detour costs steps). It is an A* from the goal towards the start feet (keyed by H plus
-// the combined bound from the start), so it settles only the nodes near the plans worth having,
-// each with its exact H; the others get the frontier bound, and the planner extends the search
-// when it reaches one (extendTo). Settled values are cached per (terrain, goal).
+// towards a detour costs steps). It is an A* from the goal towards the start feet, keyed by H plus
+// a consistent bound of the cost from the start (the largest of the combined grid bound run from
+// the start, the turning bound, and the body-point bound plus the safety sum from the start), so it
+// settles only the nodes near the plans worth having, each with its exact H. It stops when its
+// least key reaches the plan's cost (over the forward search's real first steps), once the first
+// steps carrying that cost are settled; the others get the frontier bound, and the planner extends
+// the search for a node it reaches (extendFor). Settled values are cached per (terrain, goal).
 // h = max(n_min + safety(p), combined(p), chain_leg(p) + chain_other(q), lattice(state)). It depends
 // on the parent foot through n_min, so it is not consistent in the strict sense; docs/planner.md
 // discusses this.
@@ -30,12 +33,14 @@
 // s_k the cell costs at l_max spacing on the straight line from the foot to its goal foot.
 #pragma once
 
+#include "safe_locomotion/planner/cost_array.hpp"
 #include "safe_locomotion/planner/footstep_graph.hpp"
 #include "safe_locomotion/planner/radix_heap.hpp"
 #include "safe_locomotion/terrain/terrain_change.hpp"
 
 #include <algorithm>
 #include <array>
+#include <cmath>
 #include <functional>
 #include <limits>
 #include <map>
@@ -56,15 +61,20 @@ class DijkstraHeuristic {
   /// not settled get a lower bound (still admissible, only looser). The per-cell bounds (which need
   /// sole queries) are kept while the graph's terrain stamp is unchanged, the lattice values while
   /// the goal is also unchanged (a new start only extends the search).
-  /// `stop` (when given) interrupts it: false when it did so before the per-cell bounds were
-  /// complete (no heuristic then; the next build() starts them again), true otherwise (a lattice
+  /// `stop` (when given) interrupts it: false when it did so before the per-cell bounds, the goal's
+  /// grid Dijkstras or the bounds from the start were complete (no heuristic then; the next build()
+  /// starts the incomplete ones again), true otherwise (a lattice
   /// search cut short stays admissible, like one whose budget ran out).
   bool build(FootstepGraph& graph, const GoalStance& goal, const std::array<FootPose2D, 2>& start,
              double lattice_time_budget = std::numeric_limits<double>::infinity(), const StopCheck& stop = {});
 
-  /// Resumes the lattice search until its frontier's key exceeds `key` + the stop margin (or the
-  /// budget [s] runs out), so that the states a forward search reaches at f <= key get exact values.
+  /// Resumes the lattice search until its frontier's key exceeds `key` (or the budget [s] runs out),
+  /// so that every state whose H + hs is at most `key` gets its exact value.
   void extendTo(FootstepGraph& graph, float key, double time_budget, const StopCheck& stop = {});
+  /// Resumes the lattice search until `state` is settled or its frontier bound exceeds `h` (what the
+  /// forward search holds for it), whichever comes first (or the budget [s] runs out).
+  void extendFor(FootstepGraph& graph, const LatticeState& state, float h, double time_budget,
+                 const StopCheck& stop = {});
 
   /// Lower bound of w_s * (sum of the safety costs of the remaining landings) from a foot at (x, y)
   /// [-]; infinity when no chain of landings reaches a goal foot.
@@ -179,7 +189,22 @@ class DijkstraHeuristic {
   /// hs of a lattice node: the larger of its cell's bound and its heading's turning bound [-].
   float startBound(std::size_t node) const {
     const std::size_t cells = static_cast<std::size_t>(lsize_x_) * static_cast<std::size_t>(lsize_y_);
-    return std::max(cell_start_[node % cells], turn_start_[node / cells / 2]);
+    const std::size_t cell = node % cells;
+    const float bound = std::max(cell_start_[cell], turn_start_[node / cells / 2]);
+    if (body_step_ <= 0.0f) return bound;
+    return std::max(bound, bodyBound(static_cast<int>(cell % static_cast<std::size_t>(lsize_x_)),
+                                     static_cast<int>(cell / static_cast<std::size_t>(lsize_x_)), node / cells) +
+                               (safety_start_.empty() ? 0.0f : safety_start_[cell]));
+  }
+  /// Landings from the start to a foot of plane `plane` (heading group, leg) in lattice cell
+  /// (cx, cy), by its body point (exact lattice only) [-].
+  float bodyBound(int cx, int cy, std::size_t plane) const {
+    const float bx = static_cast<float>(cx) + body_offset_[plane * 2];
+    const float by = static_cast<float>(cy) + body_offset_[plane * 2 + 1];
+    const float ax = bx - body_start_[0], ay = by - body_start_[1];
+    const float cx2 = bx - body_start_[2], cy2 = by - body_start_[3];
+    const float d = std::sqrt(std::min(ax * ax + ay * ay, cx2 * cx2 + cy2 * cy2));
+    return std::max(0.0f, std::ceil((d - body_slack_) / body_step_ - 1e-4f));
   }
   void buildCoarseSteps(const FootstepGraph& graph);
   /// Starts the lattice search: the nodes that can close the plan, with the closing cost.
@@ -187,7 +212,12 @@ class DijkstraHeuristic {
   /// The search's queue from every node with a tentative value and not settled yet.
   void rebuildHeap();
   /// The bound hs per lattice cell of the cost from `start` to a landing there, and the start's nodes.
-  void boundFromStart(FootstepGraph& graph, const std::array<FootPose2D, 2>& start);
+  /// False when `stop` interrupted it (no bound then).
+  bool boundFromStart(FootstepGraph& graph, const std::array<FootPose2D, 2>& start, const StopCheck& stop);
+  /// The body point's offset and largest move over a lattice step (with the coarse steps).
+  void buildBodyPoint(const FootstepGraph& graph);
+  /// The body-point bound's start points and first-step slack (boundFromStart()).
+  void bodyFromStart(const std::array<FootPose2D, 2>& start);
   /// Runs (or resumes) it; false when the budget [s] ran out before its stop.
   bool runLattice(FootstepGraph& graph, double time_budget, const StopCheck& stop);
   /// Height [m] of the foothold of exact lattice node (map cell `cell`, heading `heading`); `usable`
@@ -196,8 +226,9 @@ class DijkstraHeuristic {
   /// The least cost 1 + w_s * c_s of landing with a sole of heading group `group` centred in
   /// lattice cell `cell` [-]; infinity when none is usable (evaluated once, when first asked).
   float landingCost(FootstepGraph& graph, std::size_t cell, int group);
-  void solve(double reach_radius, const Eigen::Vector2d* goals, int goal_count, float step,
-             std::vector<float>* cost_to_go) const;
+  /// False when `stop` interrupted it (the grid is then incomplete).
+  bool solve(double reach_radius, const Eigen::Vector2d* goals, int goal_count, float step,
+             std::vector<float>* cost_to_go, const StopCheck& stop) const;
   double lookup(const std::vector<float>& grid, double x, double y) const;
 
   static constexpr int kLevels = 4;  ///< cost levels per coarse cell
@@ -241,7 +272,7 @@ class DijkstraHeuristic {
   /// predecessor (whose leg is the other one).
   std::vector<std::vector<CoarseStep>> coarse_predecessors_;
   int coarse_reach_{0};                   ///< largest |dx|, |dy| of a coarse step [lattice cells]
-  std::vector<float> lattice_to_go_;      ///< per coarse lattice node: H with landing cost 1 + w_s * s
+  CostArray lattice_to_go_;               ///< per coarse lattice node: H with landing cost 1 + w_s * s
   std::vector<bool> lattice_done_;        ///< settled nodes: lattice_to_go_ is exact there
   std::size_t settled_count_{0};          ///< set bits of lattice_done_
   RadixHeap heap_;                        ///< the search's queue: (H + hs, node), least first (keys never drop)
@@ -251,7 +282,22 @@ class DijkstraHeuristic {
   float stop_key_{std::numeric_limits<float>::infinity()};  ///< the search stops past this key
   static constexpr std::size_t kNoNode = std::numeric_limits<std::size_t>::max();
   std::array<std::size_t, 2> root_nodes_{{kNoNode, kNoNode}};  ///< the start feet's lattice nodes
-  bool root_settled_{false};              ///< one of them is settled (stop_key_ is then finite)
+  bool root_settled_{false};              ///< the search has reached the plan's cost (its first stop)
+  std::size_t target_{kNoNode};           ///< extendFor(): the node it settles
+  std::vector<std::pair<std::size_t, float>> first_steps_;  ///< the forward search's first steps: (node, cost)
+  float shell_key_{-1.0f};                ///< >= 0 while the search settles the plan's first steps at that key
+  std::vector<std::size_t> shell_;        ///< those first steps
+  std::vector<std::uint8_t> first_cell_;  ///< per lattice cell: 1 where a first step lands
+  // The body-point bound from the start (exact lattice only): a point fixed in the foot's frame,
+  // towards the stance's middle, moves at most body_step_ cells per lattice step.
+  std::vector<float> body_offset_;        ///< per plane (heading, leg): the point from the cell's centre [cells]
+  float body_step_{0.0f};                 ///< its largest move over one lattice step [cells]; 0: off
+  float body_move_{0.0f};                 ///< body_step_ of the coarse steps, before a start is known
+  double body_ox_{0.0};                   ///< the point ahead of the foot [m]
+  double body_oy_{0.0};                   ///< and towards the other foot [m]
+  float body_slack_{0.0f};                ///< how much more the first step from the real start feet moves it [cells]
+  std::vector<float> safety_start_;       ///< per lattice cell: the least safety sum of the landings from the start up to one there (with the body bound)
+  float body_start_[4]{};                 ///< the start feet's body points (x, y per leg) [cells, map frame]
   bool have_start_{false};
   std::array<FootPose2D, 2> last_start_{};
   bool lattice_complete_{false};
