@@ -108,6 +108,37 @@ terrain::SafetyCostTable smallCosts() {
   return t;
 }
 
+// The small maps' planner: 18 headings (20 degree bins) and a goal yaw tolerance just over half a bin.
+PlannerParameters smallParameters() {
+  PlannerParameters p;
+  p.heading_count = 18;
+  p.goal_yaw_tolerance = 0.2;
+  return p;
+}
+
+// A planner that has planned small map `seed` with safety weight 1, for the tests that look into
+// its heuristic afterwards.
+struct SmallMapPlan {
+  SmallMapPlan(const FootstepModel& model, const terrain::SafetyCostTable& costs, std::uint64_t seed)
+      : scene(smallMap(seed)),
+        map(terrain::rasterizeScenario(scene)),
+        request(requestFor(scene, model)),
+        parameters(weighted()),
+        planner(model, parameters),
+        result(planner.plan(map, costs, request)) {}
+  static PlannerParameters weighted() {
+    PlannerParameters p = smallParameters();
+    p.safety_weight = 1.0;
+    return p;
+  }
+  const scenario::Scenario scene;
+  const terrain::TerrainMap map;
+  const PlanRequest request;
+  const PlannerParameters parameters;
+  FootstepPlanner planner;
+  const PlanResult result;
+};
+
 // Fig. 6 at the tests' 2 cm grid with the paper's costs, and the request across it.
 class PlannerOptimalityOnFig6 : public ::testing::Test {
  protected:
@@ -129,9 +160,7 @@ TEST(PlannerOptimality, AStarCostEqualsExhaustiveDijkstra) {
     const terrain::TerrainMap map = terrain::rasterizeScenario(scene);
     const PlanRequest request = requestFor(scene, model);
     for (double w_s : {0.0, 1.0, 3.0}) {
-      PlannerParameters p;
-      p.heading_count = 18;
-      p.goal_yaw_tolerance = 0.2;  // over half of the 20 degree heading bin
+      PlannerParameters p = smallParameters();
       p.safety_weight = w_s;
       p.time_limit = 30.0;
       p.max_expansions = 5000000;
@@ -181,17 +210,12 @@ TEST(PlannerOptimality, HeuristicNeverExceedsTheTrueCostToGoOnThePlan) {
   const FootstepModel model = smallModel();
   const terrain::SafetyCostTable costs = smallCosts();
   for (std::uint64_t seed : {1u, 3u, 5u}) {
-    const scenario::Scenario scene = smallMap(seed);
-    const terrain::TerrainMap map = terrain::rasterizeScenario(scene);
-    const PlanRequest request = requestFor(scene, model);
-    PlannerParameters p;
-    p.heading_count = 18;
-    p.goal_yaw_tolerance = 0.2;  // over half of the 20 degree heading bin
-    p.safety_weight = 1.0;
-    FootstepPlanner planner(model, p);
-    const PlanResult r = planner.plan(map, costs, request);
+    SmallMapPlan planned(model, costs, seed);
+    const PlanResult& r = planned.result;
     if (r.status != PlanStatus::kOk) continue;
-    FootstepGraph& graph = planner.graph();
+    const PlanRequest& request = planned.request;
+    const double safety_weight = planned.parameters.safety_weight;
+    FootstepGraph& graph = planned.planner.graph();
     DijkstraHeuristic h;
     h.build(graph, graph.goalStance(request.goal), {request.start_left, request.start_right});
     // Extended to the plan's cost (as the planner extends it to each f it expands), the search
@@ -202,7 +226,7 @@ TEST(PlannerOptimality, HeuristicNeverExceedsTheTrueCostToGoOnThePlan) {
     FootPose2D previous[2] = {request.start_left, request.start_right};
     for (std::size_t i = 0; i < r.full_plan.size(); ++i) {
       const PlannedFootstep& step = r.full_plan[i];
-      remaining -= 1.0 + p.safety_weight * step.safety_cost;
+      remaining -= 1.0 + safety_weight * step.safety_cost;
       const FootPose2D& other = previous[static_cast<std::size_t>(otherLeg(step.leg))];
       EXPECT_LE(h.value(step.leg, step.pose, other), remaining + 1e-6) << "seed " << seed << " step " << i;
       if (i + 1 < r.full_plan.size()) {  // the last step is the goal node itself (h = 0 there)
@@ -225,9 +249,7 @@ TEST(PlannerOptimality, LatticeBoundCutShortStaysBelowTheCompleteOneAndResumes) 
   const scenario::Scenario scene = smallMap(2);
   const terrain::TerrainMap map = terrain::rasterizeScenario(scene);
   const PlanRequest request = requestFor(scene, model);
-  PlannerParameters p;
-  p.heading_count = 18;
-  p.goal_yaw_tolerance = 0.2;  // over half of the 20 degree heading bin
+  PlannerParameters p = smallParameters();
   FootstepPlanner planner(model, p);
   const PlanResult r = planner.plan(map, costs, request);
   ASSERT_EQ(r.status, PlanStatus::kOk) << describe(r);
@@ -270,9 +292,7 @@ TEST(PlannerOptimality, BoundsKeptAfterACostRoseAndRebuiltAfterOneFellStayOptima
     const scenario::Scenario scene = smallMap(seed);
     const terrain::TerrainMap map = terrain::rasterizeScenario(scene);
     const PlanRequest request = requestFor(scene, model);
-    PlannerParameters p;
-    p.heading_count = 18;
-    p.goal_yaw_tolerance = 0.2;  // over half of the 20 degree heading bin
+    PlannerParameters p = smallParameters();
     p.time_limit = 30.0;
     p.max_expansions = 5000000;
     p.obstacle_margin = 0.0;
@@ -471,17 +491,12 @@ TEST(PlannerOptimality, FrontierBoundOfEveryStateStaysBelowItsExactCostToGo) {
   const terrain::SafetyCostTable costs = smallCosts();
   int states = 0, bounded = 0;
   for (std::uint64_t seed : {1u, 2u, 4u}) {
-    const scenario::Scenario scene = smallMap(seed);
-    const terrain::TerrainMap map = terrain::rasterizeScenario(scene);
-    const PlanRequest request = requestFor(scene, model);
-    PlannerParameters p;
-    p.heading_count = 18;
-    p.goal_yaw_tolerance = 0.2;
-    p.safety_weight = 1.0;
-    FootstepPlanner planner(model, p);
-    const PlanResult r = planner.plan(map, costs, request);
-    if (r.status != PlanStatus::kOk) continue;
-    FootstepGraph& graph = planner.graph();
+    SmallMapPlan planned(model, costs, seed);
+    if (planned.result.status != PlanStatus::kOk) continue;
+    const terrain::TerrainMap& map = planned.map;
+    const int heading_count = planned.parameters.heading_count;
+    FootstepGraph& graph = planned.planner.graph();
+    const PlanRequest& request = planned.request;
     const GoalStance goal = graph.goalStance(request.goal);
     const std::array<FootPose2D, 2> start{request.start_left, request.start_right};
     DijkstraHeuristic stopped, exhausted;
@@ -492,7 +507,7 @@ TEST(PlannerOptimality, FrontierBoundOfEveryStateStaysBelowItsExactCostToGo) {
     EXPECT_LT(stopped.latticeSettledCount(), exhausted.latticeSettledCount()) << "seed " << seed;
     for (int iy = 0; iy < map.sizeY(); ++iy) {
       for (int ix = 0; ix < map.sizeX(); ++ix) {
-        for (int h = 0; h < p.heading_count; ++h) {
+        for (int h = 0; h < heading_count; ++h) {
           for (Leg leg : {Leg::kLeft, Leg::kRight}) {
             const LatticeState state{ix, iy, h, leg};
             bool settled = false;
