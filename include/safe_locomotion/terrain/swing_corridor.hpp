@@ -4,8 +4,10 @@
 // The swept sole is covered by squares of half the sole width around points on the sole's long
 // axis, sampled at most a cell apart along the path and along the axis: the sole's whole width and
 // length, its corners rounded by at most (sqrt(2) - 1) x half the width. The squares come from a
-// per-map max filter of the heights (rebuilt when the map's version changes), so one query is a
-// few dozen look-ups. Unobserved cells count as nothing to clear.
+// per-map max filter of the heights (rebuilt when the map's version changes, and only once a
+// search asks for a rough bound: on a map whose highest cell leaves every swing room, no search
+// does, and the few corridors of the plan's swing apexes read the squares off the map itself), so
+// one query is a few dozen look-ups. Unobserved cells count as nothing to clear.
 #pragma once
 
 #include "safe_locomotion/terrain/sole_footprint.hpp"
@@ -22,7 +24,7 @@ class SwingCorridor {
   explicit SwingCorridor(const SoleShape& sole) : sole_(sole) {}
 
   /// Uses `map` (kept by pointer; it must outlive the corridor or the next setMap); the max filter
-  /// is rebuilt when the map or its version changed.
+  /// is rebuilt when the map or its version changed, at the first roughTop() after that.
   void setMap(const TerrainMap* map);
 
   /// Highest terrain [m] under a sole moving in a straight line from (x0, y0, yaw0) to (x1, y1,
@@ -37,15 +39,23 @@ class SwingCorridor {
   float roughTop(double x0, double y0, double x1, double y1) const;
 
  private:
+  /// Builds the max filter and its blocks for the current map if not built yet.
+  void buildFilter() const;
+  /// Highest observed cell within radius_ cells of (ix, iy) (-infinity: none): top_ once built,
+  /// else read off the map (the same cells, so the same value).
+  float squareTop(int ix, int iy) const;
+
   SoleShape sole_;
   const TerrainMap* map_{nullptr};
   std::uint64_t version_{0};
   int radius_{0};                      ///< half-size of the squares [cells]
-  std::vector<float> top_;             ///< per cell: highest observed cell within radius_ cells (-inf: none)
+  // Built lazily (buildFilter) by const queries: a corridor serves one planner's thread.
+  mutable bool filter_built_{false};
+  mutable std::vector<float> top_;     ///< per cell: highest observed cell within radius_ cells (-inf: none)
   static constexpr int kBlock = 8;
-  int blocks_x_{0};
-  int blocks_y_{0};
-  std::vector<float> block_top_;       ///< per block of kBlock x kBlock cells: the highest top_
+  mutable int blocks_x_{0};
+  mutable int blocks_y_{0};
+  mutable std::vector<float> block_top_;  ///< per block of kBlock x kBlock cells: the highest top_
   float map_top_{-std::numeric_limits<float>::infinity()};
 };
 
