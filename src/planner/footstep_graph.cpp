@@ -50,6 +50,7 @@ void FootstepGraph::setTerrain(const terrain::TerrainMap* map, const terrain::Sa
     evaluator_->setMap(map);
     corridor_.setMap(map);
     margin_.setMap(map);
+    margin_.buildFilter();  // asked at every sole query that is not on the flat index
     return;
   }
   if (!footprints_ || std::abs(map->resolution() - resolution_) > 1e-12) {
@@ -72,8 +73,9 @@ void FootstepGraph::setTerrain(const terrain::TerrainMap* map, const terrain::Sa
   map_ = map;
   evaluator_->setMap(map);
   evaluator_->setCosts(costs);
-  corridor_.setMap(map);
+  corridor_.setMap(map);  // its filter only when a search needs the swing corridors (swingClear)
   margin_.setMap(map);
+  margin_.buildFilter();  // asked at every sole query that is not on the flat index
   buildInvariance();
   cache_index_.reset(map->cellCount() * static_cast<std::size_t>(parameters_.heading_count));
   cache_.clear();

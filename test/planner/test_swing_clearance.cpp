@@ -93,6 +93,28 @@ TEST(SwingClearance, CorridorSeesTheWallBetweenTwoFootholds) {
   EXPECT_NEAR(corridor.highest(0.40, 0.1, 0.0, 0.70, 0.1, 0.0), 0.0, 1e-6);
 }
 
+TEST(SwingClearance, CorridorReadsTheSameSquaresWithAndWithoutItsFilter) {
+  // Before its max filter is built (a plan's few swing apexes) a corridor reads the squares off the
+  // map; after it, off the filter: the same cells, so exactly the same heights, at the map's
+  // borders too, for the sole and for the grown sole of the obstacle margin.
+  const WallWorld w(0.10, 0.5);
+  for (const terrain::SoleShape& sole : {w.model.sole, terrain::SoleShape{w.model.sole.length + 0.04, w.model.sole.width + 0.04}}) {
+    terrain::SwingCorridor lazy(sole), built(sole);
+    lazy.setMap(&w.map);
+    built.setMap(&w.map);
+    built.buildFilter();
+    for (double x0 = -0.5; x0 <= 2.5; x0 += 0.13) {
+      for (double y0 = -1.1; y0 <= 1.1; y0 += 0.17) {
+        const double x1 = x0 + 0.27, y1 = y0 - 0.11, yaw0 = 0.3 * x0, yaw1 = yaw0 + 0.35;
+        EXPECT_EQ(lazy.highest(x0, y0, yaw0, x1, y1, yaw1), built.highest(x0, y0, yaw0, x1, y1, yaw1))
+            << x0 << ", " << y0;
+        EXPECT_EQ(lazy.highest(x0, y0, yaw0, x0, y0, yaw0), built.highest(x0, y0, yaw0, x0, y0, yaw0));
+      }
+    }
+    EXPECT_EQ(lazy.roughTop(0.8, 0.0, 1.2, 0.1), built.roughTop(0.8, 0.0, 1.2, 0.1));
+  }
+}
+
 TEST(SwingClearance, ALowWallIsSteppedOverWithARaisedSwing) {
   const WallWorld w(0.10, 1.0);  // across the whole floor: 0.10 + 0.03 <= 0.15, the swing can clear it
   FootstepPlanner planner(w.model, patient());

@@ -4,10 +4,10 @@
 // The swept sole is covered by squares of half the sole width around points on the sole's long
 // axis, sampled at most a cell apart along the path and along the axis: the sole's whole width and
 // length, its corners rounded by at most (sqrt(2) - 1) x half the width. The squares come from a
-// per-map max filter of the heights (rebuilt when the map's version changes, and only once a
-// search asks for a rough bound: on a map whose highest cell leaves every swing room, no search
-// does, and the few corridors of the plan's swing apexes read the squares off the map itself), so
-// one query is a few dozen look-ups. Unobserved cells count as nothing to clear.
+// per-map max filter of the heights (rebuilt when the map's version changes, built when a search
+// first asks for a rough bound or its owner asks for it: on a map whose highest cell leaves every
+// swing room no search does, and the few corridors of the plan's swing apexes read the squares
+// off the map itself), so one query is a few dozen look-ups. Unobserved cells count as nothing to clear.
 #pragma once
 
 #include "safe_locomotion/terrain/sole_footprint.hpp"
@@ -24,8 +24,13 @@ class SwingCorridor {
   explicit SwingCorridor(const SoleShape& sole) : sole_(sole) {}
 
   /// Uses `map` (kept by pointer; it must outlive the corridor or the next setMap); the max filter
-  /// is rebuilt when the map or its version changed, at the first roughTop() after that.
+  /// is rebuilt when the map or its version changed, at the first roughTop() or buildFilter()
+  /// after that (until then highest() reads its squares off the map: the same values, for a few
+  /// queries).
   void setMap(const TerrainMap* map);
+  /// Builds the max filter and its blocks for the current map if not built yet: for a corridor
+  /// that will answer many highest() queries.
+  void buildFilter() const;
 
   /// Highest terrain [m] under a sole moving in a straight line from (x0, y0, yaw0) to (x1, y1,
   /// yaw1) [m, rad], both ends included; -infinity where nothing under it is observed.
@@ -39,8 +44,6 @@ class SwingCorridor {
   float roughTop(double x0, double y0, double x1, double y1) const;
 
  private:
-  /// Builds the max filter and its blocks for the current map if not built yet.
-  void buildFilter() const;
   /// Highest observed cell within radius_ cells of (ix, iy) (-infinity: none): top_ once built,
   /// else read off the map (the same cells, so the same value).
   float squareTop(int ix, int iy) const;
